@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(cocarry VERSION 0.1.0 LANGUAGES C CXX)
+
+# One build, three kinds of target (see docs/build.md):
+#   host       everything: firmware, solvers, boards, model compiler, Bullet SIL plant, tests, benchmarks
+#   aarch64    the firmware, solvers and boards for a Linux controller board; tests run under qemu
+#   cortex-r5  bare-metal: firmware core libraries and a link-test image, heap use is a link/trap error
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(CocarryTarget)      # COCARRY_TARGET: host | linux-cross | bare-metal
+include(CocarryHelpers)     # cocarry_firmware_library, cocarry_add_test, cocarry_add_benchmark
+include(CocarryDependencies)
+
+# Components. A bare-metal build compiles only what runs without an OS.
+option(COCARRY_BUILD_TESTS "Build the unit and property tests" ${COCARRY_IS_NOT_BARE_METAL})
+option(COCARRY_BUILD_BENCHMARKS "Build the Google Benchmark timing programs" ${COCARRY_IS_HOST})
+option(COCARRY_BUILD_TOOLCHAIN "Build the host tools (model compiler)" ${COCARRY_IS_HOST})
+option(COCARRY_BUILD_SIM "Build the Bullet SIL plant" ${COCARRY_IS_HOST})
+option(COCARRY_BUILD_COMM "Build the Cyclone DDS bridge" ${COCARRY_IS_HOST})
+
+if(COCARRY_BUILD_TESTS)
+  enable_testing()
+endif()
+
+# Order matters only through targets: the model compiler must exist before the generated model.
+foreach(dir toolchain fw solvers boards sim tests)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

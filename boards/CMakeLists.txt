@@ -1,0 +1,5 @@
+foreach(board hal hrp4 sil)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${board}/CMakeLists.txt)
+    add_subdirectory(${board})
+  endif()
+endforeach()

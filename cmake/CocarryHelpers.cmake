@@ -1,0 +1,72 @@
+# Helpers that give every component the same flags and the same test wiring.
+
+option(COCARRY_NATIVE "Tune host builds for this CPU (-march=native), as the benchmarks' references were" OFF)
+option(COCARRY_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer on every target (host-debug)" OFF)
+
+# Compiler discipline of fw/, solvers/, boards/ (CONVENTIONS.md).
+set(COCARRY_FIRMWARE_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wdouble-promotion -Werror)
+set(COCARRY_FIRMWARE_CXX_FLAGS -fno-exceptions -fno-rtti)
+
+add_library(cocarry_build_flags INTERFACE)
+target_include_directories(cocarry_build_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+if(COCARRY_NATIVE AND COCARRY_IS_HOST)
+  target_compile_options(cocarry_build_flags INTERFACE -march=native)
+endif()
+if(COCARRY_SANITIZE)
+  target_compile_options(cocarry_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(cocarry_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# cocarry_firmware_library(<name> [SOURCES files...] [DEPS targets...])
+# A firmware library: no exceptions, no RTTI, warnings are errors. Header-only when no sources.
+# Templates are explicitly instantiated (double, float) in the library's sources so that the
+# firmware flags apply to the code that ships.
+function(cocarry_firmware_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(ARG_SOURCES)
+    add_library(${name} STATIC ${ARG_SOURCES})
+    target_compile_options(${name} PRIVATE ${COCARRY_FIRMWARE_WARNINGS}
+      $<$<COMPILE_LANGUAGE:CXX>:${COCARRY_FIRMWARE_CXX_FLAGS}>)
+    target_link_libraries(${name} PUBLIC cocarry_build_flags cocarry::eigen ${ARG_DEPS})
+  else()
+    add_library(${name} INTERFACE)
+    target_link_libraries(${name} INTERFACE cocarry_build_flags cocarry::eigen ${ARG_DEPS})
+  endif()
+endfunction()
+
+# cocarry_host_library(<name> SOURCES files... [DEPS targets...]): host-side code (sim, tools).
+function(cocarry_host_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_link_libraries(${name} PUBLIC cocarry_build_flags cocarry::eigen ${ARG_DEPS})
+endfunction()
+
+# cocarry_add_test(<name> SOURCES files... [DEPS targets...] [LABELS labels...] [TIMEOUT s])
+# One GoogleTest executable = one CTest test. Cross builds run it through qemu
+# (CMAKE_CROSSCOMPILING_EMULATOR). Label "slow" marks tests skipped under emulation,
+# "host" marks tests that need host-only dependencies (Bullet, urdfdom, DDS).
+function(cocarry_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  if(NOT COCARRY_BUILD_TESTS)
+    return()
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_link_libraries(${name} PRIVATE cocarry_build_flags cocarry::eigen ${ARG_DEPS} GTest::gtest_main)
+  add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS};${COCARRY_TARGET}")
+endfunction()
+
+# cocarry_add_benchmark(<name> SOURCES files... [DEPS targets...]): Google Benchmark, host only.
+function(cocarry_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(NOT COCARRY_BUILD_BENCHMARKS)
+    return()
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE cocarry_build_flags cocarry::eigen ${ARG_DEPS} benchmark::benchmark)
+endfunction()

@@ -1,0 +1,12 @@
+# Tests sit by what they test: tests/<component> <-> fw/<component>, solvers/, boards/, sim/.
+# A test folder returns early when the component it tests is not part of this build.
+if(NOT COCARRY_BUILD_TESTS AND NOT COCARRY_BUILD_BENCHMARKS)
+  return()
+endif()
+file(GLOB _test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT _test_dirs)
+foreach(dir ${_test_dirs})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
