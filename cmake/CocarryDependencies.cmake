@@ -14,7 +14,8 @@ endif()
 add_library(cocarry_eigen INTERFACE)
 target_include_directories(cocarry_eigen SYSTEM INTERFACE ${_eigen_inc})
 # Fixed-size code only: no alignment-dependent heap, no OpenMP, no Eigen exceptions.
-target_compile_definitions(cocarry_eigen INTERFACE EIGEN_MPL2_ONLY EIGEN_DONT_PARALLELIZE)
+# Large fixed-capacity matrices live in static storage (.bss), not on the stack: lift the size check.
+target_compile_definitions(cocarry_eigen INTERFACE EIGEN_MPL2_ONLY EIGEN_DONT_PARALLELIZE EIGEN_STACK_ALLOCATION_LIMIT=0)
 add_library(cocarry::eigen ALIAS cocarry_eigen)
 
 if(COCARRY_BUILD_TESTS)
