@@ -1,0 +1,6 @@
+if(NOT TARGET cocarry_estim)
+  return()
+endif()
+cocarry_add_test(test_estim_external_wrench SOURCES test_external_wrench.cpp DEPS cocarry_estim LABELS unit)
+cocarry_add_test(test_estim_zmp SOURCES test_zmp_estimator.cpp DEPS cocarry_estim LABELS unit)
+cocarry_add_test(test_estim_attitude SOURCES test_attitude_filter.cpp DEPS cocarry_estim LABELS unit)
