@@ -1,0 +1,135 @@
+#pragma once
+// What the horizon looks like at one MPC sample: for each of the N samples, the frame its ZMP is
+// expressed in (eq. 9-10: the local frame of the support foot) and the ZMP box (eq. 13); for each
+// footstep in x, the foot, its planned yaw and timing. Footstep j lives in the frame of footstep
+// j - 1; footstep 0 is known (the last foot that landed, or the stance foot of the first step).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "fw/wpg/config.hpp"
+#include "fw/wpg/settings.hpp"
+#include "fw/wpg/step_plan.hpp"
+#include "fw/wpg/types.hpp"
+
+namespace cocarry::wpg {
+
+template <typename S>
+struct SampleFrame {
+  std::int8_t footstep{-1};  ///< -1: standing frame (midpoint of both feet, known); else footstep index
+  S yaw{0};                  ///< frame yaw
+  Vec2<S> lo{Vec2<S>::Zero()};  ///< ZMP box in the frame, security margins applied
+  Vec2<S> hi{Vec2<S>::Zero()};
+};
+
+template <typename S>
+struct PlannedFootstep {
+  Foot foot{Foot::kLeft};
+  S yaw{0};
+  std::int64_t lift_off_us{0};
+  std::int64_t land_us{0};
+  bool free{false};  ///< referenced by at least one sample of this horizon
+  Vec2<S> lo{Vec2<S>::Zero()};  ///< bounds in the preceding foot's frame (eq. 15)
+  Vec2<S> hi{Vec2<S>::Zero()};
+  Vec2<S> nominal{Vec2<S>::Zero()};
+};
+
+template <typename S>
+struct Schedule {
+  std::int64_t now_us{0};
+  SampleFrame<S> sample[kHorizon];
+  Foot foot0{Foot::kLeft};
+  FootPose<S> foot0_pose{};
+  Vec2<S> stand_origin{Vec2<S>::Zero()};  ///< midpoint of both soles (standing frame origin)
+  PlannedFootstep<S> step[kMaxFootsteps + 1];  ///< index 1..kMaxFootsteps used
+  int used_steps{0};
+};
+
+template <typename S>
+S wrap_angle(S a) {
+  const S pi = S(3.14159265358979323846);
+  while (a > pi) a -= S(2) * pi;
+  while (a < -pi) a += S(2) * pi;
+  return a;
+}
+
+/// Rotation of a yaw angle (local -> world).
+template <typename S>
+Eigen::Matrix<S, 2, 2> rot2(S yaw) {
+  const S c = std::cos(yaw), s = std::sin(yaw);
+  Eigen::Matrix<S, 2, 2> R;
+  R << c, -s, s, c;
+  return R;
+}
+
+/// Builds the schedule of the horizon that starts at now_us. left/right: current sole poses (a
+/// swinging foot: its lift-off pose). heading: desired walking direction [rad].
+template <typename S>
+Schedule<S> build_schedule(const Settings<S>& st, const GaitTiming& g, std::int64_t now_us, const FootPose<S>& left,
+                           const FootPose<S>& right, S heading) {
+  Schedule<S> sc;
+  sc.now_us = now_us;
+  const std::int64_t landed = landings_until(g, now_us);
+  // Footstep 0: the foot that landed last, or the stance foot of step 0.
+  sc.foot0 = landed > 0 ? swing_foot_of_step(g, landed - 1) : other(g.first_swing);
+  sc.foot0_pose = sc.foot0 == Foot::kLeft ? left : right;
+
+  const S hx = st.sole_length / S(2), hy = st.sole_width / S(2);
+  const Vec2<S> foot_lo(-hx + st.margin_x, -hy + st.margin_y);
+  const Vec2<S> foot_hi(hx - st.margin_x, hy - st.margin_y);
+
+  // Standing box: the rectangle that spans both soles in their common x range (inside the hull).
+  const S stand_yaw = left.yaw + wrap_angle(right.yaw - left.yaw) / S(2);
+  sc.stand_origin = Vec2<S>((left.x + right.x) / S(2), (left.y + right.y) / S(2));
+  const Eigen::Matrix<S, 2, 2> Rs = rot2(stand_yaw);
+  const Vec2<S> pl = Rs.transpose() * (Vec2<S>(left.x, left.y) - sc.stand_origin);
+  const Vec2<S> pr = Rs.transpose() * (Vec2<S>(right.x, right.y) - sc.stand_origin);
+  Vec2<S> stand_lo(std::max(pl.x(), pr.x()) - hx + st.margin_x, std::min(pl.y(), pr.y()) - hy + st.margin_y);
+  Vec2<S> stand_hi(std::min(pl.x(), pr.x()) + hx - st.margin_x, std::max(pl.y(), pr.y()) + hy - st.margin_y);
+  if (stand_lo.x() > stand_hi.x()) stand_lo.x() = stand_hi.x() = (stand_lo.x() + stand_hi.x()) / S(2);
+
+  // Footsteps 1..kMaxFootsteps: the next landings, yaw turned towards the heading.
+  S yaw_prev = sc.foot0_pose.yaw;
+  for (int j = 1; j <= kMaxFootsteps; ++j) {
+    PlannedFootstep<S>& f = sc.step[j];
+    const std::int64_t step = landed + j - 1;
+    f.foot = swing_foot_of_step(g, step);
+    const S turn = wrap_angle(heading - yaw_prev);
+    f.yaw = yaw_prev + std::max(-st.max_turn_per_step, std::min(st.max_turn_per_step, turn));
+    f.lift_off_us = lift_off_us(g, step);
+    f.land_us = landing_us(g, step);
+    const S side = f.foot == Foot::kLeft ? S(1) : S(-1);
+    f.lo = Vec2<S>(st.step_x_min, side > S(0) ? st.step_y_min : -st.step_y_max);
+    f.hi = Vec2<S>(st.step_x_max, side > S(0) ? st.step_y_max : -st.step_y_min);
+    f.nominal = Vec2<S>(S(0), side * st.foot_separation);
+    f.free = false;
+    yaw_prev = f.yaw;
+  }
+
+  for (int k = 0; k < kHorizon; ++k) {
+    const std::int64_t t = now_us + (k + 1) * kSamplePeriodUs;
+    SampleFrame<S>& s = sc.sample[k];
+    const PhaseAt p = phase_at(g, t);
+    if (p.kind == PhaseKind::kStand) {
+      s.footstep = -1;
+      s.yaw = stand_yaw;
+      s.lo = stand_lo;
+      s.hi = stand_hi;
+      continue;
+    }
+    // The landing instant still belongs to the outgoing stance foot (intervals are (start, end]).
+    int j = static_cast<int>(landings_until(g, t - 1) - landed);
+    if (j > kMaxFootsteps) j = kMaxFootsteps;  // cannot happen with validated settings
+    s.footstep = static_cast<std::int8_t>(j);
+    s.yaw = j == 0 ? sc.foot0_pose.yaw : sc.step[j].yaw;
+    s.lo = foot_lo;
+    s.hi = foot_hi;
+    if (j > sc.used_steps) sc.used_steps = j;
+  }
+  for (int j = 1; j <= sc.used_steps; ++j) sc.step[j].free = true;
+  return sc;
+}
+
+}  // namespace cocarry::wpg
