@@ -1,13 +1,674 @@
 #pragma once
-// Stub (the implementation lands next): every solve reports kNumericalFailure.
+// Goldfarb-Idnani dual active-set method (Goldfarb & Idnani 1983), dense, allocation-free.
+//
+// Notation (scaled problem, see equilibrate()): every constraint is written n'x >= b
+// (a row's lower side: n = c, b = l; its upper side: n = -c, b = -u; a bound: n = +-e_i).
+// H = L L', J = L^-T Q, and the q active normals N satisfy J'N = [R; 0] with R upper
+// triangular. J1 = first q columns of J, J2 = the others. The iterate is always the
+// minimiser over the active constraints held as equalities, with multipliers u >= 0 for
+// the inequalities: H x + g = N u (dual feasible). Each iteration adds the most violated
+// constraint p (primal step z = J2 J2' n_p, dual step r = R^-1 J1' n_p), dropping a
+// blocking one when its multiplier reaches zero first.
+//
+// Adding a constraint: one Householder reflection of J2 (instead of n-q Givens rotations).
+// Since z = J2 d2 is already known, the reflection J2 v = z + sigma |d2| J2 e1 costs no extra
+// product, so an add is one rank-1 update of J2. Dropping a constraint: Givens rotations
+// restore R (upper Hessenberg after the column removal) and rotate the same columns of J.
+#include <cstdint>
+
 #include "solvers/qp/dense_qp_core.hpp"
+#include "solvers/qp/kernels.hpp"
+#include "solvers/qp/scalar_traits.hpp"
 
 namespace cocarry::qp::detail {
+
+namespace code {
+// Constraint code in the active list: index * 8 + kind * 2 + side.
+enum Kind : std::int32_t { kEq = 0, kRow = 1, kBound = 2 };
+constexpr std::int32_t make(Kind kind, int index, int side) { return index * 8 + kind * 2 + side; }
+constexpr int index(std::int32_t c) { return c / 8; }
+constexpr Kind kind(std::int32_t c) { return static_cast<Kind>((c % 8) / 2); }
+constexpr int side(std::int32_t c) { return c % 2; }  // 0: lower side (n = +c), 1: upper (n = -c)
+}  // namespace code
+
 template <typename S>
-QpStatus solve_dense(const ProblemView<S>&, WorkspaceView<S>&, const Settings&, std::uint8_t, SolutionView<S>&,
-                     Info& info) {
-  info = Info{};
-  info.status = QpStatus::kNumericalFailure;
-  return info.status;
+class GoldfarbIdnani {
+ public:
+  using T = ScalarTraits<S>;
+
+  GoldfarbIdnani(const ProblemView<S>& p, WorkspaceView<S>& w, const Settings& s)
+      : p_(p), w_(w), st_(*w.state), set_(s), n_(p.n) {
+    const S eps = T::epsilon();
+    tol_primal_ = max_s(T::from_double(s.primal_tolerance), S(16) * eps);
+    tol_dep_ = max_s(T::from_double(s.dependence_tolerance), S(256) * eps * eps);
+    tol_pd_ = max_s(T::from_double(s.pd_tolerance), S(16) * eps);
+    tol_dual_ = tol_primal_;
+    tiny_ = T::tiny();
+  }
+
+  QpStatus run(std::uint8_t change, SolutionView<S>& out, Info& info);
+
+ private:
+  static S max_s(S a, S b) { return a > b ? a : b; }
+  static S abs_s(S a) { return a < S(0) ? -a : a; }
+
+  // --- input checks and scaling ----------------------------------------------------------
+  bool sizes_ok() const;
+  bool data_ok(bool check_matrices) const;
+  QpStatus factorise();   // scaling of columns, Hs, Cholesky, J0
+  void scale_rows();      // As, Cs, row scales (after the column scaling)
+  // --- constraint access -----------------------------------------------------------------
+  const S* row_ptr(std::int32_t c) const {
+    return code::kind(c) == code::kEq ? w_.As + code::index(c) * n_ : w_.Cs + code::index(c) * n_;
+  }
+  S normal_sq(std::int32_t c) const {  // |n|^2: 1 for bounds and (equilibrated) rows
+    if (code::kind(c) == code::kBound) return S(1);
+    return kernels::dot(row_ptr(c), row_ptr(c), n_);
+  }
+  S sign_of(std::int32_t c) const { return code::side(c) == 0 ? S(1) : S(-1); }
+  S rhs_of(std::int32_t c) const;    // b of n'x >= b (scaled)
+  S value_of(std::int32_t c) const;  // n'x at the current iterate (scaled)
+  void normal_dot_J(std::int32_t c, S* d) const;  // d = J' n
+  void mark(std::int32_t c, std::uint8_t state_value);
+  // --- factorisation updates -------------------------------------------------------------
+  bool add_direction(std::int32_t c, const S* d, const S* z_or_null);  // Householder + R column
+  bool drop(int k);                                                    // remove active entry k
+  bool add_without_step(std::int32_t c);  // used to rebuild a warm-start / equality set
+  // --- sub-problem -----------------------------------------------------------------------
+  bool solve_active_subproblem();  // x, mult from J, R and the active right-hand sides
+  bool back_substitute(const S* rhs, S* out) const;  // R out = rhs
+  bool forward_substitute(const S* rhs, S* out) const;  // R' out = rhs
+  void compute_slacks();
+  std::int32_t most_violated(S* violation) const;
+  QpStatus iterate(Info& info);
+  void write_solution(SolutionView<S>& out, Info& info) const;
+  bool sides_exist(std::int32_t c) const;
+
+  const ProblemView<S>& p_;
+  WorkspaceView<S>& w_;
+  WorkspaceState& st_;
+  const Settings& set_;
+  const int n_;
+  S tol_primal_, tol_dep_, tol_pd_, tol_dual_, tiny_;
+  int iterations_ = 0;
+};
+
+// ------------------------------------------------------------------------------------------
+template <typename S>
+bool GoldfarbIdnani<S>::sizes_ok() const {
+  return p_.n >= 1 && p_.n <= w_.max_n && p_.neq >= 0 && p_.neq <= w_.max_eq && p_.m >= 0 && p_.m <= w_.max_ineq;
 }
+
+template <typename S>
+bool GoldfarbIdnani<S>::data_ok(bool check_matrices) const {
+  const int n = n_;
+  if (check_matrices) {
+    for (int j = 0; j < n; ++j)
+      for (int i = j; i < n; ++i)
+        if (!T::is_usable(p_.H[j * n + i])) return false;
+    for (int k = 0; k < p_.neq * n; ++k)
+      if (!T::is_usable(p_.A[k])) return false;
+    for (int k = 0; k < p_.m * n; ++k)
+      if (!T::is_usable(p_.C[k])) return false;
+  }
+  for (int i = 0; i < n; ++i)
+    if (!T::is_usable(p_.g[i])) return false;
+  for (int i = 0; i < p_.neq; ++i)
+    if (!T::is_usable(p_.b[i])) return false;
+  for (int i = 0; i < p_.m; ++i) {
+    const std::uint8_t f = p_.row_flags[i];
+    if (f > kBoth) return false;
+    if ((f & kLower) && !T::is_usable(p_.l[i])) return false;
+    if ((f & kUpper) && !T::is_usable(p_.u[i])) return false;
+    if (f == kBoth && p_.l[i] > p_.u[i]) return false;
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::uint8_t f = p_.bound_flags[i];
+    if (f > kBoth) return false;
+    if ((f & kLower) && !T::is_usable(p_.xl[i])) return false;
+    if ((f & kUpper) && !T::is_usable(p_.xu[i])) return false;
+    if (f == kBoth && p_.xl[i] > p_.xu[i]) return false;
+  }
+  return true;
+}
+
+// Column equilibration: D = diag(H + rho I)^-1/2 so that Hs = D (H + rho I) D has a unit
+// diagonal (|Hs_ij| <= 1 for a PD H). Then Cholesky Hs = L L' and J0 = L^-T.
+template <typename S>
+QpStatus GoldfarbIdnani<S>::factorise() {
+  const int n = n_;
+  const S rho = T::from_double(set_.regularization);
+  S* D = w_.col_scale;
+  for (int i = 0; i < n; ++i) {
+    const S hii = p_.H[i * n + i] + rho;
+    if (!(hii > tiny_)) return QpStatus::kNotPositiveDefinite;
+    D[i] = set_.equilibrate ? S(1) / T::sqrt(hii) : S(1);
+  }
+  S* Hs = w_.Hs;
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) Hs[j * n + i] = D[i] * p_.H[j * n + i] * D[j];
+    Hs[j * n + j] = D[j] * (p_.H[j * n + j] + rho) * D[j];
+  }
+  // Column-oriented (left-looking) Cholesky on the lower triangle.
+  S* L = w_.L;
+  for (int j = 0; j < n; ++j) {
+    S* Lj = L + j * n;
+    for (int i = j; i < n; ++i) Lj[i] = Hs[j * n + i];
+    for (int k = 0; k < j; ++k) {
+      const S ljk = L[k * n + j];
+      if (ljk != S(0)) kernels::axpy(-ljk, L + k * n + j, Lj + j, n - j);
+    }
+    const S pivot = Lj[j];
+    if (!(pivot > tol_pd_ * Hs[j * n + j]) || !(pivot > tiny_)) return QpStatus::kNotPositiveDefinite;
+    const S ljj = T::sqrt(pivot);
+    const S inv = S(1) / ljj;
+    Lj[j] = ljj;
+    for (int i = j + 1; i < n; ++i) Lj[i] *= inv;
+  }
+  // J0 = L^-T: row k of J0 is column k of L^-1 (forward substitution of e_k).
+  S* J0 = w_.J0;
+  S* x = w_.t;
+  kernels::fill(S(0), J0, n * n);
+  for (int k = 0; k < n; ++k) {
+    kernels::fill(S(0), x, n);
+    x[k] = S(1);
+    for (int j = k; j < n; ++j) {
+      x[j] /= L[j * n + j];  // L_jj > 0 checked above
+      if (j + 1 < n) kernels::axpy(-x[j], L + j * n + j + 1, x + j + 1, n - j - 1);
+    }
+    for (int i = k; i < n; ++i) J0[i * n + k] = x[i];
+  }
+  return QpStatus::kOptimal;
+}
+
+// Row equilibration: after the column scaling every row gets unit 2-norm (scale 1 for an
+// all-zero row, which then only needs its bounds to contain 0).
+template <typename S>
+void GoldfarbIdnani<S>::scale_rows() {
+  const int n = n_;
+  const S* D = w_.col_scale;
+  auto scale = [&](const S* src, S* dst, S* row_scale, int rows) {
+    for (int i = 0; i < rows; ++i) {
+      const S* a = src + i * n;
+      S* as = dst + i * n;
+      S mx = S(0);
+      for (int j = 0; j < n; ++j) {
+        as[j] = a[j] * D[j];
+        mx = max_s(mx, abs_s(as[j]));
+      }
+      S rs = S(1);
+      if (mx > tiny_) {
+        // Norm of the row divided by its largest entry first: no overflow in the squares.
+        const S inv_mx = S(1) / mx;
+        S sq = S(0);
+        for (int j = 0; j < n; ++j) {
+          const S v = as[j] * inv_mx;
+          sq += v * v;
+        }
+        rs = set_.equilibrate ? inv_mx / T::sqrt(sq) : S(1);
+      }
+      for (int j = 0; j < n; ++j) as[j] *= rs;
+      row_scale[i] = rs;
+    }
+  };
+  scale(p_.A, w_.As, w_.eq_scale, p_.neq);
+  scale(p_.C, w_.Cs, w_.row_scale, p_.m);
+}
+
+template <typename S>
+S GoldfarbIdnani<S>::rhs_of(std::int32_t c) const {
+  const int i = code::index(c);
+  switch (code::kind(c)) {
+    case code::kEq: return p_.b[i] * w_.eq_scale[i];
+    case code::kRow: return code::side(c) == 0 ? p_.l[i] * w_.row_scale[i] : -(p_.u[i] * w_.row_scale[i]);
+    case code::kBound: return code::side(c) == 0 ? p_.xl[i] / w_.col_scale[i] : -(p_.xu[i] / w_.col_scale[i]);
+  }
+  return S(0);
+}
+
+template <typename S>
+S GoldfarbIdnani<S>::value_of(std::int32_t c) const {
+  if (code::kind(c) == code::kBound) return sign_of(c) * w_.x[code::index(c)];
+  return sign_of(c) * kernels::dot(row_ptr(c), w_.x, n_);
+}
+
+template <typename S>
+void GoldfarbIdnani<S>::normal_dot_J(std::int32_t c, S* d) const {
+  const int n = n_;
+  const S sg = sign_of(c);
+  if (code::kind(c) == code::kBound) {
+    const int i = code::index(c);
+    for (int j = 0; j < n; ++j) d[j] = sg * w_.J[j * n + i];
+    return;
+  }
+  const S* a = row_ptr(c);
+  for (int j = 0; j < n; ++j) d[j] = sg * kernels::dot(w_.J + j * n, a, n);
+}
+
+template <typename S>
+bool GoldfarbIdnani<S>::sides_exist(std::int32_t c) const {
+  const int i = code::index(c);
+  const std::uint8_t want = code::side(c) == 0 ? kLower : kUpper;
+  switch (code::kind(c)) {
+    case code::kEq: return i < p_.neq;
+    case code::kRow: return i < p_.m && (p_.row_flags[i] & want) != 0;
+    case code::kBound: return i < n_ && (p_.bound_flags[i] & want) != 0;
+  }
+  return false;
+}
+
+template <typename S>
+void GoldfarbIdnani<S>::mark(std::int32_t c, std::uint8_t v) {
+  if (code::kind(c) == code::kRow) w_.row_state[code::index(c)] = v;
+  if (code::kind(c) == code::kBound) w_.bound_state[code::index(c)] = v;
+}
+
+// Append constraint c whose d = J'n is known. z_or_null = J2 d2 when the caller has it.
+template <typename S>
+bool GoldfarbIdnani<S>::add_direction(std::int32_t c, const S* d, const S* z_or_null) {
+  const int n = n_;
+  const int q = st_.q;
+  S d2sq = S(0);
+  for (int j = q; j < n; ++j) d2sq += d[j] * d[j];
+  const S nrm = T::sqrt(d2sq);
+  const S d0 = d[q];
+  const S sigma = d0 < S(0) ? S(-1) : S(1);
+  const S den = nrm * (nrm + abs_s(d0));
+  if (!(den > tiny_)) return false;
+  const S beta = S(1) / den;
+  // w = J2 v with v = d2 + sigma |d2| e1.
+  S* wv = w_.t;
+  S* J = w_.J;
+  if (z_or_null != nullptr) {
+    kernels::copy(z_or_null, wv, n);
+  } else {
+    kernels::fill(S(0), wv, n);
+    for (int j = q; j < n; ++j)
+      if (d[j] != S(0)) kernels::axpy(d[j], J + j * n, wv, n);
+  }
+  kernels::axpy(sigma * nrm, J + q * n, wv, n);
+  // J2 <- J2 - beta w v'.
+  kernels::axpy(-beta * (d0 + sigma * nrm), wv, J + q * n, n);
+  for (int j = q + 1; j < n; ++j)
+    if (d[j] != S(0)) kernels::axpy(-beta * d[j], wv, J + j * n, n);
+  // New column of R: [d1; -sigma |d2|].
+  S* Rq = w_.R + q * n;
+  for (int i = 0; i < q; ++i) Rq[i] = d[i];
+  Rq[q] = -sigma * nrm;
+  w_.active[q] = c;
+  st_.q = q + 1;
+  mark(c, static_cast<std::uint8_t>(code::side(c) == 0 ? kLower : kUpper));
+  return true;
+}
+
+// Remove active entry k: shift the columns of R left, then Givens rotations on rows
+// (j, j+1) of R and columns (j, j+1) of J bring R back to upper triangular form.
+template <typename S>
+bool GoldfarbIdnani<S>::drop(int k) {
+  const int n = n_;
+  const int q = st_.q;
+  mark(w_.active[k], 0);
+  S* R = w_.R;
+  for (int j = k; j + 1 < q; ++j) {
+    kernels::copy(R + (j + 1) * n, R + j * n, j + 2);
+    w_.active[j] = w_.active[j + 1];
+    w_.mult[j] = w_.mult[j + 1];
+  }
+  for (int j = k; j + 1 < q; ++j) {
+    const S a = R[j * n + j];
+    const S b = R[j * n + j + 1];
+    const S mx = max_s(abs_s(a), abs_s(b));
+    if (!(mx > tiny_)) return false;
+    const S an = a / mx;
+    const S bn = b / mx;
+    const S h = mx * T::sqrt(an * an + bn * bn);
+    const S c = a / h;
+    const S s = b / h;
+    R[j * n + j] = h;
+    R[j * n + j + 1] = S(0);
+    for (int col = j + 1; col + 1 < q; ++col) {
+      const S rj = R[col * n + j];
+      const S rj1 = R[col * n + j + 1];
+      R[col * n + j] = c * rj + s * rj1;
+      R[col * n + j + 1] = c * rj1 - s * rj;
+    }
+    kernels::rotate(c, s, w_.J + j * n, w_.J + (j + 1) * n, n);
+  }
+  st_.q = q - 1;
+  return true;
+}
+
+template <typename S>
+bool GoldfarbIdnani<S>::add_without_step(std::int32_t c) {
+  S* d = w_.d;
+  normal_dot_J(c, d);
+  S d2sq = S(0);
+  for (int j = st_.q; j < n_; ++j) d2sq += d[j] * d[j];
+  // Rows are unit norm after scaling; a bound normal is e_i: |n|^2 = 1 (or the row's own norm
+  // when equilibration is off).
+  if (st_.q >= n_ || !(d2sq > tol_dep_ * normal_sq(c))) return false;  // dependent: not added
+  return add_direction(c, d, nullptr);
+}
+
+template <typename S>
+bool GoldfarbIdnani<S>::back_substitute(const S* rhs, S* out) const {
+  const int n = n_;
+  const S* R = w_.R;
+  for (int i = st_.q - 1; i >= 0; --i) {
+    S acc = rhs[i];
+    for (int j = i + 1; j < st_.q; ++j) acc -= R[j * n + i] * out[j];
+    const S rii = R[i * n + i];
+    if (!(abs_s(rii) > tiny_)) return false;
+    out[i] = acc / rii;
+  }
+  return true;
+}
+
+template <typename S>
+bool GoldfarbIdnani<S>::forward_substitute(const S* rhs, S* out) const {
+  const int n = n_;
+  const S* R = w_.R;
+  for (int i = 0; i < st_.q; ++i) {
+    const S rii = R[i * n + i];
+    if (!(abs_s(rii) > tiny_)) return false;
+    out[i] = (rhs[i] - kernels::dot(R + i * n, out, i)) / rii;
+  }
+  return true;
+}
+
+// Minimiser of 1/2 x'Hx + g'x with the active constraints as equalities:
+// x = J1 R^-T b_A - J2 J2' g, and R u = R^-T b_A + J1' g (so that H x + g = N u).
+template <typename S>
+bool GoldfarbIdnani<S>::solve_active_subproblem() {
+  const int n = n_;
+  const int q = st_.q;
+  S* y = w_.z;    // J' g
+  S* w1 = w_.r;   // R^-T b_A
+  S* rhs = w_.rhs;
+  for (int k = 0; k < q; ++k) rhs[k] = rhs_of(w_.active[k]);
+  for (int j = 0; j < n; ++j) y[j] = kernels::dot(w_.J + j * n, w_.g, n);
+  if (!forward_substitute(rhs, w1)) return false;
+  S* x = w_.x;
+  kernels::fill(S(0), x, n);
+  for (int k = 0; k < q; ++k) kernels::axpy(w1[k], w_.J + k * n, x, n);
+  for (int j = q; j < n; ++j) kernels::axpy(-y[j], w_.J + j * n, x, n);
+  for (int k = 0; k < q; ++k) w1[k] += y[k];
+  S* t = w_.t;
+  kernels::copy(w1, t, q);
+  return back_substitute(t, w_.mult);
+}
+
+template <typename S>
+void GoldfarbIdnani<S>::compute_slacks() {
+  for (int i = 0; i < p_.m; ++i)
+    w_.slack[i] = p_.row_flags[i] != kFree ? kernels::dot(w_.Cs + i * n_, w_.x, n_) : S(0);
+}
+
+// Most violated inactive side (largest b - n'x above the tolerance), -1 when none.
+template <typename S>
+std::int32_t GoldfarbIdnani<S>::most_violated(S* violation) const {
+  std::int32_t best = -1;
+  S worst = tol_primal_;
+  for (int i = 0; i < p_.m; ++i) {
+    const std::uint8_t f = p_.row_flags[i];
+    if (f == kFree || w_.row_state[i] != 0) continue;
+    const S s = w_.slack[i];
+    if (f & kLower) {
+      const S v = p_.l[i] * w_.row_scale[i] - s;
+      if (v > worst) { worst = v; best = code::make(code::kRow, i, 0); }
+    }
+    if (f & kUpper) {
+      const S v = s - p_.u[i] * w_.row_scale[i];
+      if (v > worst) { worst = v; best = code::make(code::kRow, i, 1); }
+    }
+  }
+  for (int i = 0; i < n_; ++i) {
+    const std::uint8_t f = p_.bound_flags[i];
+    if (f == kFree || w_.bound_state[i] != 0) continue;
+    const S xi = w_.x[i];
+    if (f & kLower) {
+      const S v = p_.xl[i] / w_.col_scale[i] - xi;
+      if (v > worst) { worst = v; best = code::make(code::kBound, i, 0); }
+    }
+    if (f & kUpper) {
+      const S v = xi - p_.xu[i] / w_.col_scale[i];
+      if (v > worst) { worst = v; best = code::make(code::kBound, i, 1); }
+    }
+  }
+  *violation = worst;
+  return best;
+}
+
+template <typename S>
+QpStatus GoldfarbIdnani<S>::iterate(Info& info) {
+  const int n = n_;
+  S* d = w_.d;
+  S* z = w_.z;
+  S* r = w_.r;
+  for (;;) {
+    compute_slacks();
+    S viol = S(0);
+    const std::int32_t cp = most_violated(&viol);
+    if (cp < 0) return QpStatus::kOptimal;
+    S sp = value_of(cp) - rhs_of(cp);  // < 0
+    const S nsq = normal_sq(cp);
+    S up = S(0);                       // multiplier of p while it is being added
+    for (;;) {
+      if (iterations_ >= set_.max_iterations) return QpStatus::kIterationLimit;
+      const int q = st_.q;
+      normal_dot_J(cp, d);
+      if (!back_substitute(d, r)) return QpStatus::kNumericalFailure;
+      S d2sq = S(0);
+      for (int j = q; j < n; ++j) d2sq += d[j] * d[j];
+      const bool primal = q < n && d2sq > tol_dep_ * nsq;
+      if (primal) {
+        kernels::fill(S(0), z, n);
+        for (int j = q; j < n; ++j)
+          if (d[j] != S(0)) kernels::axpy(d[j], w_.J + j * n, z, n);
+      }
+      // Dual step length: the first active inequality multiplier to reach zero.
+      int block = -1;
+      S t1 = S(0);
+      for (int k = st_.q_eq; k < q; ++k) {
+        if (r[k] > tiny_) {
+          const S ratio = w_.mult[k] / r[k];
+          if (block < 0 || ratio < t1) { t1 = ratio; block = k; }
+        }
+      }
+      if (!primal && block < 0) return QpStatus::kInfeasible;
+      const S t2 = primal ? -sp / d2sq : S(0);
+      const bool full = primal && (block < 0 || t2 <= t1);
+      const S step = full ? t2 : t1;
+      for (int k = 0; k < q; ++k) w_.mult[k] -= step * r[k];
+      up += step;
+      if (primal) {
+        kernels::axpy(step, z, w_.x, n);
+      }
+      ++iterations_;
+      if (full) {
+        if (!add_direction(cp, d, z)) return QpStatus::kNumericalFailure;
+        w_.mult[q] = up;
+        break;
+      }
+      if (block >= 0) w_.mult[block] = S(0);
+      if (!drop(block)) return QpStatus::kNumericalFailure;
+      sp = value_of(cp) - rhs_of(cp);
+      if (!(sp < S(0))) {
+        // Rounding made p satisfied after the partial step: keep its multiplier only if it is
+        // positive by adding it, otherwise leave it out (the outer loop re-checks).
+        if (up > S(0) && st_.q < n && add_without_step(cp)) w_.mult[st_.q - 1] = up;
+        break;
+      }
+    }
+    info.iterations = iterations_;
+  }
+}
+
+template <typename S>
+void GoldfarbIdnani<S>::write_solution(SolutionView<S>& out, Info& info) const {
+  const int n = n_;
+  const S* D = w_.col_scale;
+  for (int i = 0; i < n; ++i) out.x[i] = D[i] * w_.x[i];
+  for (int i = 0; i < p_.neq; ++i) out.y[i] = S(0);
+  for (int i = 0; i < p_.m; ++i) out.z[i] = S(0);
+  for (int i = 0; i < n; ++i) out.w[i] = S(0);
+  // Objective from stationarity: 1/2 x'Hx + g'x = 1/2 g'x + 1/2 u'b_A (scaled = original).
+  S f = S(0.5) * kernels::dot(w_.g, w_.x, n);
+  for (int k = 0; k < st_.q; ++k) {
+    const std::int32_t c = w_.active[k];
+    const S u = w_.mult[k];
+    f += S(0.5) * u * rhs_of(c);
+    const int i = code::index(c);
+    const S signed_u = code::side(c) == 0 ? -u : u;  // H x + g + N' mult = 0 convention
+    switch (code::kind(c)) {
+      case code::kEq: out.y[i] = -u * w_.eq_scale[i]; break;
+      case code::kRow: out.z[i] = signed_u * w_.row_scale[i]; break;
+      case code::kBound: out.w[i] = signed_u / D[i]; break;
+    }
+  }
+  *out.objective = f;
+  info.objective = T::to_double(f);
+  // Primal residual in original units.
+  S worst = S(0);
+  for (int i = 0; i < p_.neq; ++i) {
+    const S v = kernels::dot(w_.As + i * n, w_.x, n) / w_.eq_scale[i] - p_.b[i];
+    worst = max_s(worst, abs_s(v));
+  }
+  for (int i = 0; i < p_.m; ++i) {
+    const std::uint8_t f2 = p_.row_flags[i];
+    if (f2 == kFree) continue;
+    const S v = w_.slack[i] / w_.row_scale[i];
+    if (f2 & kLower) worst = max_s(worst, p_.l[i] - v);
+    if (f2 & kUpper) worst = max_s(worst, v - p_.u[i]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::uint8_t f2 = p_.bound_flags[i];
+    if (f2 & kLower) worst = max_s(worst, p_.xl[i] - out.x[i]);
+    if (f2 & kUpper) worst = max_s(worst, out.x[i] - p_.xu[i]);
+  }
+  info.primal_residual = T::to_double(worst);
+  if (set_.compute_residuals) {
+    S dual = S(0);
+    for (int i = 0; i < n; ++i) {
+      S acc = p_.g[i] + out.w[i];
+      for (int j = 0; j < n; ++j) acc += (i >= j ? p_.H[j * n + i] : p_.H[i * n + j]) * out.x[j];
+      for (int k = 0; k < p_.neq; ++k) acc += p_.A[k * n + i] * out.y[k];
+      for (int k = 0; k < p_.m; ++k) acc += p_.C[k * n + i] * out.z[k];
+      dual = max_s(dual, abs_s(acc));
+    }
+    S comp = S(0);
+    for (int i = 0; i < p_.m; ++i) {
+      const S v = w_.slack[i] / w_.row_scale[i];
+      if (out.z[i] < S(0)) comp = max_s(comp, abs_s(out.z[i] * (v - p_.l[i])));
+      if (out.z[i] > S(0)) comp = max_s(comp, abs_s(out.z[i] * (p_.u[i] - v)));
+    }
+    for (int i = 0; i < n; ++i) {
+      if (out.w[i] < S(0)) comp = max_s(comp, abs_s(out.w[i] * (out.x[i] - p_.xl[i])));
+      if (out.w[i] > S(0)) comp = max_s(comp, abs_s(out.w[i] * (p_.xu[i] - out.x[i])));
+    }
+    info.dual_residual = T::to_double(dual);
+    info.complementarity = T::to_double(comp);
+  }
+}
+
+template <typename S>
+QpStatus GoldfarbIdnani<S>::run(std::uint8_t change, SolutionView<S>& out, Info& info) {
+  info = Info{};
+  if (!ok(set_.validate()) || !sizes_ok()) return info.status = QpStatus::kInvalidInput;
+  const int n = n_;
+  const bool same_sizes = st_.n == p_.n && st_.neq == p_.neq && st_.m == p_.m;
+  const bool same_options = st_.equilibrated == set_.equilibrate && st_.regularization == set_.regularization;
+  if (!same_sizes || !same_options || !st_.scaling_valid || !st_.cholesky_valid) change = kAllChanged;
+  if (!same_sizes) st_.guess_count = 0;
+  if (!data_ok(change != kVectorsOnly)) return info.status = QpStatus::kInvalidInput;
+  if (change & kHessianChanged) change = kAllChanged;  // the column scaling enters the rows too
+  if (change != kVectorsOnly) {
+    st_.final_valid = false;
+    st_.scaling_valid = false;
+    st_.cholesky_valid = false;
+    st_.n = p_.n;
+    st_.neq = p_.neq;
+    st_.m = p_.m;
+    st_.equilibrated = set_.equilibrate;
+    st_.regularization = set_.regularization;
+    if (change & kHessianChanged) {
+      const QpStatus fs = factorise();
+      if (fs != QpStatus::kOptimal) return info.status = fs;
+    }
+    scale_rows();
+    st_.scaling_valid = true;
+    st_.cholesky_valid = true;
+  } else {
+    info.factorisation_reused = true;
+  }
+  for (int i = 0; i < n; ++i) w_.g[i] = w_.col_scale[i] * p_.g[i];
+
+  // Starting active set.
+  const bool reuse_final = set_.warm_start && st_.final_valid;
+  st_.final_valid = false;  // J, R are modified from here on
+  if (reuse_final) {
+    info.active_set_reused = true;
+    for (int k = st_.q - 1; k >= st_.q_eq; --k)
+      if (!sides_exist(w_.active[k]))
+        if (!drop(k)) return info.status = QpStatus::kNumericalFailure;
+  } else {
+    kernels::copy(w_.J0, w_.J, n * n);
+    st_.q = 0;
+    for (int i = 0; i < p_.m; ++i) w_.row_state[i] = 0;
+    for (int i = 0; i < n; ++i) w_.bound_state[i] = 0;
+    for (int i = 0; i < p_.neq; ++i) add_without_step(code::make(code::kEq, i, 0));
+    st_.q_eq = st_.q;
+    if (set_.warm_start)
+      for (int k = 0; k < st_.guess_count; ++k) {
+        const std::int32_t c = w_.guess[k];
+        if (code::kind(c) != code::kEq && sides_exist(c)) add_without_step(c);
+      }
+  }
+  if (!solve_active_subproblem()) return info.status = QpStatus::kNumericalFailure;
+  // Equalities left out as dependent must hold already (they are combinations of the others).
+  if (st_.q_eq < p_.neq) {
+    for (int i = 0; i < p_.neq; ++i) {
+      const S v = kernels::dot(w_.As + i * n, w_.x, n) - p_.b[i] * w_.eq_scale[i];
+      if (abs_s(v) > tol_primal_ * S(16)) return info.status = QpStatus::kInfeasible;
+    }
+  }
+  // Warm start: drop active inequalities with negative multipliers until dual feasible.
+  for (;;) {
+    int worst = -1;
+    S most = -tol_dual_;
+    for (int k = st_.q_eq; k < st_.q; ++k)
+      if (w_.mult[k] < most) { most = w_.mult[k]; worst = k; }
+    if (worst < 0) break;
+    if (iterations_ >= set_.max_iterations) return info.status = QpStatus::kIterationLimit;
+    if (!drop(worst)) return info.status = QpStatus::kNumericalFailure;
+    ++iterations_;
+    if (!solve_active_subproblem()) return info.status = QpStatus::kNumericalFailure;
+  }
+
+  const QpStatus st = iterate(info);
+  info.iterations = iterations_;
+  info.active_constraints = st_.q;
+  if (st != QpStatus::kOptimal) return info.status = st;
+  for (int i = 0; i < n; ++i)
+    if (!T::is_usable(w_.x[i])) return info.status = QpStatus::kNumericalFailure;
+  for (int k = 0; k < st_.q; ++k)
+    if (!T::is_usable(w_.mult[k])) return info.status = QpStatus::kNumericalFailure;
+  write_solution(out, info);
+  st_.final_valid = true;
+  st_.guess_count = st_.q;
+  kernels::copy(w_.active, w_.guess, st_.q);
+  return info.status = QpStatus::kOptimal;
+}
+
+template <typename S>
+QpStatus solve_dense(const ProblemView<S>& p, WorkspaceView<S>& ws, const Settings& settings, std::uint8_t change,
+                     SolutionView<S>& out, Info& info) {
+  if (ws.state == nullptr) {
+    info = Info{};
+    return info.status = QpStatus::kInvalidInput;
+  }
+  GoldfarbIdnani<S> solver(p, ws, settings);
+  return solver.run(change, out, info);
+}
+
 }  // namespace cocarry::qp::detail

@@ -21,6 +21,8 @@ struct ScalarTraits {
   static S from_double(double v) { return static_cast<S>(v); }
   static double to_double(S v) { return static_cast<double>(v); }
   static S epsilon() { return std::numeric_limits<S>::epsilon(); }
+  /// Smallest magnitude accepted as a divisor or pivot (guards every division).
+  static S tiny() { return epsilon() * epsilon(); }
   static S sqrt(S v) { return std::sqrt(v); }
   static S abs(S v) { return std::fabs(v); }
   /// Usable input: finite and not larger than kMaxMagnitude (float: its own max / 1e4).
