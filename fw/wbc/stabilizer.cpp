@@ -1,0 +1,104 @@
+#include "fw/wbc/stabilizer.hpp"
+
+#include <cmath>
+
+namespace cocarry::wbc {
+
+template <typename S>
+Status StabilizerSettings<S>::validate() const {
+  const bool ok_all = dcm_gain >= S(0) && zmp_gain >= S(0) && max_zmp_correction >= S(0) && max_com_offset >= S(0) &&
+                      offset_leak_time > S(0) && attitude_gain >= S(0) && max_attitude_correction >= S(0) &&
+                      gravity > S(0) && dt > S(0) && std::isfinite(dcm_gain + zmp_gain + max_zmp_correction +
+                                                                  max_com_offset + offset_leak_time + attitude_gain +
+                                                                  max_attitude_correction + gravity + dt);
+  return ok_all ? Status::kOk : Status::kInvalidInput;
+}
+
+template <typename S>
+Status Stabilizer<S>::configure(const StabilizerSettings<S>& settings) {
+  const Status s = settings.validate();
+  if (!ok(s)) return s;
+  settings_ = settings;
+  configured_ = true;
+  reset();
+  return Status::kOk;
+}
+
+template <typename S>
+void Stabilizer<S>::reset() {
+  offset_.setZero();
+  offset_vel_.setZero();
+  out_ = StabilizerOutput<S>{};
+}
+
+template <typename S>
+const StabilizerOutput<S>& Stabilizer<S>::update(const StabilizerInput<S>& in) {
+  using Vec2 = Eigen::Matrix<S, 2, 1>;
+  out_.com_ref = in.com_ref;
+  out_.com_vel_ref = in.com_vel_ref;
+  out_.com_acc_ref = in.com_acc_ref;
+  out_.zmp_correction.setZero();
+  out_.torso_correction.setZero();
+  out_.saturated = false;
+  if (!configured_) {
+    out_.status = Status::kNotReady;
+    return out_;
+  }
+  const bool finite = in.com_ref.allFinite() && in.com_vel_ref.allFinite() && in.com_acc_ref.allFinite() &&
+                      in.zmp_ref.allFinite() && in.com.allFinite() && in.com_vel.allFinite() &&
+                      in.zmp_measured.allFinite() && in.tilt_measured.allFinite() && in.tilt_model.allFinite();
+  if (!finite || !(in.com_ref.z() > S(0))) {
+    out_.status = Status::kInvalidInput;  // pass the WPG references through untouched
+    return out_;
+  }
+  if (!settings_.enabled) {
+    offset_.setZero();
+    offset_vel_.setZero();
+    out_.dcm_error.setZero();
+    out_.status = Status::kOk;
+    return out_;
+  }
+  const S omega = std::sqrt(settings_.gravity / in.com_ref.z());
+  const Vec2 xi = in.com.template head<2>() + in.com_vel.template head<2>() / omega;
+  const Vec2 xi_ref = in.com_ref.template head<2>() + in.com_vel_ref.template head<2>() / omega;
+  out_.dcm_error = xi - xi_ref;
+  Vec2 dz = dcm_zmp_correction<S>(xi, xi_ref, omega, settings_.dcm_gain);
+  if (in.zmp_valid && settings_.zmp_gain > S(0)) {
+    dz += settings_.zmp_gain * (in.zmp_ref + dz - in.zmp_measured);
+  }
+  const Vec2 dz_sat = saturate<S, 2>(dz, settings_.max_zmp_correction);
+  out_.saturated = dz_sat != dz;
+  out_.zmp_correction = dz_sat;
+
+  // LIPM: a ZMP shift dz needs a CoM acceleration shift -omega^2 dz; integrate the offset with leak.
+  const S dt = settings_.dt;
+  const S leak = S(1) / settings_.offset_leak_time;
+  const Vec2 dcdd = -omega * omega * dz_sat - leak * (S(2) * offset_vel_ + leak * offset_);
+  offset_vel_ += dcdd * dt;
+  offset_ += offset_vel_ * dt;
+  const Vec2 offset_sat = saturate<S, 2>(offset_, settings_.max_com_offset);
+  if (offset_sat != offset_) {
+    out_.saturated = true;
+    offset_ = offset_sat;
+    offset_vel_.setZero();
+  }
+  out_.com_ref.template head<2>() += offset_;
+  out_.com_vel_ref.template head<2>() += offset_vel_;
+  out_.com_acc_ref.template head<2>() += dcdd;
+
+  if (in.attitude_valid) {
+    const Vec2 corr = -settings_.attitude_gain * (in.tilt_measured - in.tilt_model);
+    const Vec2 corr_sat = saturate<S, 2>(corr, settings_.max_attitude_correction);
+    out_.saturated = out_.saturated || corr_sat != corr;
+    out_.torso_correction = corr_sat;
+  }
+  out_.status = Status::kOk;
+  return out_;
+}
+
+template struct StabilizerSettings<double>;
+template struct StabilizerSettings<float>;
+template class Stabilizer<double>;
+template class Stabilizer<float>;
+
+}  // namespace cocarry::wbc

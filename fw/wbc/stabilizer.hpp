@@ -1,0 +1,96 @@
+#pragma once
+// Closed-loop balance stabilizer in front of the whole-body QP (the spec relied on HRP-4's own
+// stabilizer, Sect. 5, and names a dedicated one as future work, Sect. 6).
+//
+// DCM feedback on the LIPM (omega = sqrt(g / c_z)): xi = c + cdot / omega obeys
+// xi_dot = omega (xi - z). Commanding z_des = z_ref + (1 + k_xi / omega) e_xi, e_xi = xi - xi_ref,
+// gives e_xi_dot = -k_xi e_xi (exponential DCM convergence). An optional proportional term on the
+// measured ZMP, k_z (z_des - z_meas), compensates the lag of the realised ZMP. The ZMP correction
+// dz = z_des - z_ref (saturated) is realised through the CoM reference the QP tracks: the LIPM
+// gives dcdd = -omega^2 dz; the offset (dc, dcdot) is integrated, leaks to zero with a time
+// constant, and is saturated. The measured base attitude gives a torso orientation correction
+// -k_att (tilt_meas - tilt_model) (roll/pitch), saturated.
+//
+// Switchable (Settings::enabled): off, the references pass through unchanged and the offset
+// state is reset.
+#include <Eigen/Core>
+
+#include "fw/core/status.hpp"
+
+namespace cocarry::wbc {
+
+template <typename S>
+struct StabilizerSettings {
+  bool enabled = true;
+  S dcm_gain = S(3);               ///< [1/s] k_xi: DCM error convergence rate
+  S zmp_gain = S(0);               ///< [-] k_z: measured-ZMP error feedback (0: off)
+  S max_zmp_correction = S(0.04);  ///< [m] per axis saturation of dz
+  S max_com_offset = S(0.03);      ///< [m] per axis saturation of the CoM reference offset
+  S offset_leak_time = S(1.0);     ///< [s] time constant of the offset's return to zero
+  S attitude_gain = S(0.5);        ///< [-] k_att: torso correction per rad of measured tilt error
+  S max_attitude_correction = S(0.1);  ///< [rad] per axis saturation
+  S gravity = S(9.81);             ///< [m/s^2]
+  S dt = S(0.005);                 ///< [s] tick
+  Status validate() const;
+};
+
+/// Pure DCM law: ZMP correction dz (x, y) for a DCM error, before saturation.
+template <typename S>
+Eigen::Matrix<S, 2, 1> dcm_zmp_correction(const Eigen::Matrix<S, 2, 1>& xi, const Eigen::Matrix<S, 2, 1>& xi_ref,
+                                          S omega, S dcm_gain) {
+  return (S(1) + dcm_gain / omega) * (xi - xi_ref);
+}
+
+/// Per-axis saturation to [-limit, limit].
+template <typename S, int N>
+Eigen::Matrix<S, N, 1> saturate(const Eigen::Matrix<S, N, 1>& x, S limit) {
+  return x.cwiseMax(-limit).cwiseMin(limit);
+}
+
+template <typename S>
+struct StabilizerInput {
+  using Vec3 = Eigen::Matrix<S, 3, 1>;
+  Vec3 com_ref = Vec3::Zero(), com_vel_ref = Vec3::Zero(), com_acc_ref = Vec3::Zero();  ///< WPG, world
+  Eigen::Matrix<S, 2, 1> zmp_ref = Eigen::Matrix<S, 2, 1>::Zero();  ///< WPG ZMP, world
+  Vec3 com = Vec3::Zero(), com_vel = Vec3::Zero();  ///< estimated (tilt-corrected) CoM state, world
+  Eigen::Matrix<S, 2, 1> zmp_measured = Eigen::Matrix<S, 2, 1>::Zero();
+  bool zmp_valid = false;                           ///< estim ZMP status ok this tick
+  Eigen::Matrix<S, 2, 1> tilt_measured = Eigen::Matrix<S, 2, 1>::Zero();  ///< IMU roll, pitch [rad]
+  Eigen::Matrix<S, 2, 1> tilt_model = Eigen::Matrix<S, 2, 1>::Zero();     ///< model base roll, pitch
+  bool attitude_valid = false;
+};
+
+template <typename S>
+struct StabilizerOutput {
+  using Vec3 = Eigen::Matrix<S, 3, 1>;
+  Vec3 com_ref = Vec3::Zero(), com_vel_ref = Vec3::Zero(), com_acc_ref = Vec3::Zero();  ///< corrected
+  Eigen::Matrix<S, 2, 1> zmp_correction = Eigen::Matrix<S, 2, 1>::Zero();  ///< dz after saturation
+  Eigen::Matrix<S, 2, 1> dcm_error = Eigen::Matrix<S, 2, 1>::Zero();
+  Eigen::Matrix<S, 2, 1> torso_correction = Eigen::Matrix<S, 2, 1>::Zero();  ///< roll, pitch [rad]
+  bool saturated = false;
+  Status status = Status::kNotReady;  ///< kOk; kInvalidInput: non-finite input, references passed through
+};
+
+template <typename S>
+class Stabilizer {
+ public:
+  Status configure(const StabilizerSettings<S>& settings);
+  void reset();
+  const StabilizerOutput<S>& update(const StabilizerInput<S>& in);
+  const StabilizerOutput<S>& output() const { return out_; }
+  const StabilizerSettings<S>& settings() const { return settings_; }
+
+ private:
+  StabilizerSettings<S> settings_{};
+  bool configured_ = false;
+  Eigen::Matrix<S, 2, 1> offset_ = Eigen::Matrix<S, 2, 1>::Zero();      ///< dc
+  Eigen::Matrix<S, 2, 1> offset_vel_ = Eigen::Matrix<S, 2, 1>::Zero();  ///< dcdot
+  StabilizerOutput<S> out_{};
+};
+
+extern template class Stabilizer<double>;
+extern template class Stabilizer<float>;
+extern template struct StabilizerSettings<double>;
+extern template struct StabilizerSettings<float>;
+
+}  // namespace cocarry::wbc
