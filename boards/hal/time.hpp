@@ -1,0 +1,13 @@
+#pragma once
+// Time stamps of board samples.
+// PLACEHOLDER until fw/core/time.hpp lands: a signed 64-bit count of nanoseconds on the board's
+// monotonic clock (5 ms frame = 5'000'000). Switch this alias to the core type when it exists.
+#include <cstdint>
+
+namespace cocarry::hal {
+
+using Nanoseconds = std::int64_t;  ///< [ns] on the board's monotonic clock
+
+constexpr Nanoseconds kFramePeriod = 5'000'000;  ///< the 5 ms minor frame [ns]
+
+}  // namespace cocarry::hal

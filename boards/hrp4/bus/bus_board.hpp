@@ -1,0 +1,86 @@
+#pragma once
+// The controller end of the bus: a hal Board (boards/hal/board.hpp) over any BusPort and any
+// BoardSpec. hrp4::Hrp4Board and sil::SilBoard are this class with their tables, so the
+// firmware cannot tell them apart. No heap: all state is sized by kMaxBusJoints.
+#include <cstddef>
+#include <cstdint>
+
+#include "boards/hal/frames.hpp"
+#include "boards/hal/validate.hpp"
+#include "boards/hrp4/bus/frames.hpp"
+#include "boards/hrp4/bus/link.hpp"
+#include "boards/hrp4/bus/spec.hpp"
+#include "boards/hrp4/bus/stream.hpp"
+#include "fw/core/status.hpp"
+
+namespace cocarry::hrp4 {
+
+class BusBoard {
+ public:
+  /// spec must satisfy check_board_spec (static_assert'ed next to every table).
+  BusBoard(const BoardSpec& spec, BusPort& port, const hal::CommandLimits& limits = {});
+
+  /// Wait for the next 5 ms frame (port's cycle signal). kTimeout if the cycle source is silent.
+  Status wait_next_frame();
+
+  /// Drain the port, decode and check every frame, fill out (model order). Returns kNotReady
+  /// before any device answered, kStale if some sample is not valid, kFault if a driver reports
+  /// an alarm or a sensor a fault, kOk otherwise. out is always filled; valid flags tell.
+  Status read(hal::SensorFrame& out);
+
+  /// Check cmd (hal::validate_command + each q_ref within its joint limits), convert it, add
+  /// the held joints' targets and send one command frame per bus joint. A rejected cmd returns
+  /// its status (kInvalidInput / kOutOfRange / kCapacityExceeded) and RE-SENDS the last accepted
+  /// targets (new sequence numbers), so drivers keep holding instead of timing out.
+  Status write(const hal::CommandFrame& cmd);
+
+  /// Decode one received frame (what read() does per frame; public for fuzzing and tests).
+  Status ingest(const std::uint8_t* data, std::size_t n);
+
+  std::uint32_t frame_counter() const { return frame_counter_; }
+  std::uint32_t missed_frames() const { return missed_frames_; }
+  std::uint16_t model_joint_count() const { return spec_.n_model_joints; }
+  const hal::BusHealth& health() const { return health_; }
+  const BoardSpec& spec() const { return spec_; }
+
+ private:
+  struct JointState {
+    StreamTracker stream;
+    hal::JointSample sample;
+  };
+  struct ForceState {
+    StreamTracker stream;
+    hal::ForceTorqueSample sample;
+    bool fault = false;
+  };
+  struct ImuState {
+    StreamTracker stream;
+    hal::ImuSample sample;
+    bool fault = false;
+  };
+
+  Status ingest_joint(const std::uint8_t* data, std::size_t n, std::uint16_t i);
+  Status ingest_ft(const std::uint8_t* data, std::size_t n, std::uint8_t k);
+  Status ingest_imu(const std::uint8_t* data, std::size_t n);
+  Status convert(const hal::CommandFrame& cmd);
+  Status send_targets();
+  void count(DecodeStatus s);
+
+  const BoardSpec& spec_;
+  BusPort& port_;
+  hal::CommandLimits limits_;
+  hal::BusHealth health_;
+  JointState joints_[kMaxBusJoints];
+  ForceState ft_[hal::kNumForceSensors];
+  ImuState imu_;
+  JointCommandMsg targets_[kMaxBusJoints];   ///< last accepted targets, bus order and units
+  double q_cmd_[kMaxBusJoints] = {};         ///< the same, [rad] model convention
+  bool have_targets_ = false;
+  std::uint16_t tx_seq_[kMaxBusJoints] = {};
+  std::int16_t device_of_address_[256];      ///< 0..n-1 joints, n+k F/T k, n+4 IMU, -1 none
+  std::uint32_t frame_counter_ = 0;
+  std::uint32_t missed_frames_ = 0;
+  hal::Nanoseconds frame_start_ = 0;
+};
+
+}  // namespace cocarry::hrp4

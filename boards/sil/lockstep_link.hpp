@@ -1,0 +1,80 @@
+#pragma once
+// In-process lockstep transport between SilBoard (controller end) and the plant (plant end).
+// Deterministic: time advances exactly 5 ms per wait_next_frame(), which first runs the plant's
+// registered step function (receive commands, simulate 5 ms, send sensors). No threads, no heap.
+//
+//   sil::LockstepLink link;                      // static storage (about 17 KB)
+//   sil::SilBoard board(link.controller_end());
+//   sil::PlantPort plant(link.plant_end());
+//   link.set_plant_step(&my_step, &my_plant);    // my_step(void*) uses `plant`
+//   for (;;) { board.wait_next_frame(); board.read(s); ...; board.write(c); }
+//
+// Tests may reach into the two queues (to_plant(), to_controller()) to drop, corrupt, duplicate
+// or delay frames.
+#include <cstddef>
+#include <cstdint>
+
+#include "boards/hal/time.hpp"
+#include "boards/hrp4/bus/link.hpp"
+#include "boards/sil/frame_queue.hpp"
+
+namespace cocarry::sil {
+
+class LockstepLink {
+ public:
+  using PlantStep = void (*)(void* ctx);
+
+  LockstepLink() : controller_(*this), plant_(*this) {}
+  LockstepLink(const LockstepLink&) = delete;
+  LockstepLink& operator=(const LockstepLink&) = delete;
+
+  void set_plant_step(PlantStep fn, void* ctx) {
+    step_ = fn;
+    step_ctx_ = ctx;
+  }
+
+  hrp4::BusPort& controller_end() { return controller_; }
+  hrp4::FrameLink& plant_end() { return plant_; }
+
+  FrameQueue& to_plant() { return to_plant_; }
+  FrameQueue& to_controller() { return to_controller_; }
+  hal::Nanoseconds now() const { return now_; }
+  /// Let time pass without a frame (tests: a stalled plant / late controller).
+  void advance(hal::Nanoseconds dt) { now_ += dt; }
+
+ private:
+  class ControllerEnd final : public hrp4::BusPort {
+   public:
+    explicit ControllerEnd(LockstepLink& l) : l_(l) {}
+    Status send(const std::uint8_t* f, std::size_t n) override { return l_.to_plant_.push(f, n); }
+    Status flush() override { return Status::kOk; }
+    std::size_t receive(std::uint8_t* buf, std::size_t cap) override { return l_.to_controller_.pop(buf, cap); }
+    Status wait_next_frame(hal::Nanoseconds& start, std::uint32_t& missed) override;
+    hal::Nanoseconds now() const override { return l_.now_; }
+
+   private:
+    LockstepLink& l_;
+  };
+  class PlantEnd final : public hrp4::FrameLink {
+   public:
+    explicit PlantEnd(LockstepLink& l) : l_(l) {}
+    Status send(const std::uint8_t* f, std::size_t n) override { return l_.to_controller_.push(f, n); }
+    Status flush() override { return Status::kOk; }
+    std::size_t receive(std::uint8_t* buf, std::size_t cap) override { return l_.to_plant_.pop(buf, cap); }
+
+   private:
+    LockstepLink& l_;
+  };
+
+  ControllerEnd controller_;
+  PlantEnd plant_;
+  FrameQueue to_plant_;
+  FrameQueue to_controller_;
+  PlantStep step_ = nullptr;
+  void* step_ctx_ = nullptr;
+  hal::Nanoseconds now_ = 0;
+  hal::Nanoseconds next_frame_ = hal::kFramePeriod;
+  std::uint32_t missed_ = 0;
+};
+
+}  // namespace cocarry::sil
