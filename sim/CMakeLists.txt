@@ -1,0 +1,37 @@
+# Bullet SIL plant (host only): humanoid from URDF, actuators, sensors, carried objects,
+# simulated human partner, lockstep scenario runner and the cocarry-sil command.
+if(NOT COCARRY_BUILD_SIM OR NOT COCARRY_IS_HOST)
+  return()
+endif()
+
+find_package(PkgConfig REQUIRED)
+# Double precision Bullet (adds -DBT_USE_DOUBLE_PRECISION); CMake's FindBullet gives single precision.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(yaml-cpp REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+
+set(COCARRY_JVRC1_DIR "/work/shared/models/jvrc1" CACHE PATH "JVRC-1 model folder (urdf/, convex/, rsdf/)")
+
+cocarry_host_library(cocarry_sim_plant SOURCES
+  plant/robot_description.cpp
+  plant/multibody_builder.cpp
+  plant/servo_bank.cpp
+  plant/plant.cpp
+  plant/ft_sensors.cpp
+  objects/carried_object.cpp
+  human/human_partner.cpp
+  DEPS PkgConfig::BULLET PkgConfig::URDFDOM)
+target_compile_definitions(cocarry_sim_plant PUBLIC COCARRY_JVRC1_DIR="${COCARRY_JVRC1_DIR}")
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runner/runner.cpp)
+cocarry_host_library(cocarry_sim_runner SOURCES
+  runner/scenario.cpp
+  runner/runner.cpp
+  runner/run_log.cpp
+  DEPS cocarry_sim_plant yaml-cpp)
+target_compile_definitions(cocarry_sim_runner PUBLIC COCARRY_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+add_executable(cocarry-sil cli/cocarry_sil_main.cpp)
+target_compile_options(cocarry-sil PRIVATE -Wall -Wextra)
+target_link_libraries(cocarry-sil PRIVATE cocarry_sim_runner)
+endif()

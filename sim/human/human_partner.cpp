@@ -1,0 +1,86 @@
+#include "sim/human/human_partner.hpp"
+
+#include <algorithm>
+
+namespace cocarry::sim {
+
+const char* to_string(HumanBehaviour b) {
+  switch (b) {
+    case HumanBehaviour::kHold: return "hold";
+    case HumanBehaviour::kLeader: return "leader";
+    case HumanBehaviour::kFollower: return "follower";
+    case HumanBehaviour::kScripted: return "scripted";
+  }
+  return "?";
+}
+
+bool parse_human_behaviour(const std::string& s, HumanBehaviour& out) {
+  for (HumanBehaviour b : {HumanBehaviour::kHold, HumanBehaviour::kLeader, HumanBehaviour::kFollower, HumanBehaviour::kScripted})
+    if (s == to_string(b)) {
+      out = b;
+      return true;
+    }
+  return false;
+}
+
+void HumanPartner::reset(const Eigen::Isometry3d& handle) {
+  hand_ = handle;
+  hand_vel_.setZero();
+  speed_ = 0;
+  last_ = Wrench{};
+}
+
+double HumanPartner::target_speed(double t) const {
+  if (s_.behaviour != HumanBehaviour::kLeader || t < s_.start) return 0;
+  for (const auto& p : s_.pauses)
+    if (t >= p.t0 && t < p.t1) return 0;
+  return s_.speed;
+}
+
+Eigen::Vector3d HumanPartner::scripted_force(double t) const {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const auto& seg : s_.forces) {
+    if (t < seg.t0 || t > seg.t1) continue;
+    double a = 1.0;
+    if (seg.ramp > 0) a = std::min({1.0, (t - seg.t0) / seg.ramp, (seg.t1 - t) / seg.ramp});
+    f += std::max(0.0, a) * seg.force;
+  }
+  return f;
+}
+
+Wrench HumanPartner::update(double t, double dt, const Eigen::Isometry3d& handle, const Eigen::Vector3d& v_handle,
+                            const Eigen::Vector3d& w_handle) {
+  // Hand motion for this step.
+  const Eigen::Vector3d heading = s_.heading.normalized();
+  switch (s_.behaviour) {
+    case HumanBehaviour::kLeader: {
+      const double target = target_speed(t);
+      speed_ += std::clamp(target - speed_, -s_.accel * dt, s_.accel * dt);
+      hand_vel_ = speed_ * heading;
+      break;
+    }
+    case HumanBehaviour::kFollower: {
+      // Admittance: the force the object exerts on the hand is -last_.f; move with it.
+      Eigen::Vector3d felt = -last_.f;
+      felt.z() = 0;
+      hand_vel_ = felt / s_.follower_damping;
+      break;
+    }
+    default:
+      hand_vel_.setZero();
+  }
+  hand_.translation() += hand_vel_ * dt;
+
+  Wrench w;
+  if (s_.grip) {
+    // 6D spring-damper from the hand to the handle (eq.: f = K (x_h - x) + D (v_h - v)).
+    w.f = s_.k_lin * (hand_.translation() - handle.translation()) + s_.d_lin * (hand_vel_ - v_handle);
+    const Eigen::AngleAxisd e(hand_.linear() * handle.linear().transpose());
+    w.n = s_.k_ang * e.angle() * e.axis() - s_.d_ang * w_handle;
+  }
+  w.f += scripted_force(t);
+  last_ = w;
+  return w;
+}
+
+}  // namespace cocarry::sim
