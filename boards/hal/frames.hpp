@@ -16,7 +16,7 @@ constexpr std::uint16_t kMaxJoints = 40;  ///< model joints per frame (JVRC-1: 3
 
 /// The cycle signal: one entry per 5 ms frame.
 struct CycleInfo {
-  Nanoseconds stamp = 0;            ///< start of this frame [ns]
+  Nanoseconds stamp{};            ///< start of this frame [ns]
   std::uint32_t frame_counter = 0;  ///< frames since the board started (wraps after 248 days)
   std::uint32_t missed_frames = 0;  ///< frames the firmware did not wait for in time (total)
 };
@@ -47,7 +47,7 @@ struct SensorFrame {
 };
 
 struct CommandFrame {
-  Nanoseconds stamp = 0;             ///< when the firmware computed it [ns]
+  Nanoseconds stamp{};             ///< when the firmware computed it [ns]
   std::uint16_t n_joints = 0;        ///< must equal the board's model joint count
   bool power_on = false;             ///< motor power for every joint the firmware controls
   bool clear_alarms = false;         ///< request the drivers to clear latched alarms

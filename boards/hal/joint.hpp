@@ -45,7 +45,7 @@ constexpr std::uint16_t kAll = 0x01FF;
 
 /// One joint as sensed (model convention: angle, sign and zero of the robot model).
 struct JointSample {
-  Nanoseconds stamp = 0;      ///< receive time of the status frame [ns]
+  Nanoseconds stamp{};      ///< receive time of the status frame [ns]
   double q = 0.0;             ///< actual angle [rad]
   double qdot = 0.0;          ///< actual velocity [rad/s]
   double tau = 0.0;           ///< joint torque estimated from motor current [Nm] (tau_valid)

@@ -17,7 +17,7 @@ constexpr std::uint8_t kNumForceSensors = 4;
 
 /// A wrench measured by a 6-axis F/T sensor, expressed in the sensor frame.
 struct ForceTorqueSample {
-  Nanoseconds stamp = 0;                   ///< [ns]
+  Nanoseconds stamp{};                   ///< [ns]
   double wrench[6] = {0, 0, 0, 0, 0, 0};   ///< [f (N); n (Nm)] in the sensor frame
   bool valid = false;                      ///< fresh, checked, within the sensor's range
   bool saturated = false;                  ///< the sensor reports a saturated channel
@@ -25,7 +25,7 @@ struct ForceTorqueSample {
 
 /// Gyrometer + accelerometer of the IMU (pelvis), expressed in the IMU frame.
 struct ImuSample {
-  Nanoseconds stamp = 0;            ///< [ns]
+  Nanoseconds stamp{};            ///< [ns]
   double gyro[3] = {0, 0, 0};       ///< angular velocity [rad/s]
   double accel[3] = {0, 0, 0};      ///< specific force [m/s^2] (+9.81 along up at rest)
   bool valid = false;

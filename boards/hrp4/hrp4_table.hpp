@@ -86,7 +86,7 @@ inline constexpr ForceSensorSpec kHrp4ForceSensors[hal::kNumForceSensors] = {
 inline constexpr BoardSpec kHrp4Board{
     kHrp4Joints, kHrp4BusJoints, kHrp4ModelJoints, kHrp4ForceSensors,
     ImuSpec{"WAIST_IMU", 0x70, 1.0e-6, 1.0e-5, 35.0, 160.0},
-    12'000'000,  // stale after 12 ms: one lost 5 ms frame is tolerated, two are not
+    hal::Nanoseconds{12'000'000},  // stale after 12 ms: one lost 5 ms frame is tolerated, two are not
     0.1,         // [rad] encoder reading beyond a limit by more than this is implausible
 };
 

@@ -91,7 +91,7 @@ inline constexpr hrp4::ForceSensorSpec kJvrcForceSensors[hal::kNumForceSensors] 
 inline constexpr hrp4::BoardSpec kJvrc1Board{
     kJvrcJointTable, kJvrcBusJoints, kJvrcModelJoints, kJvrcForceSensors,
     hrp4::ImuSpec{"pelvis_imu", 0x70, 1.0e-6, 1.0e-5, 35.0, 160.0},
-    12'000'000,  // [ns] stale after two lost frames
+    hal::Nanoseconds{12'000'000},  // [ns] stale after two lost frames
     0.1,         // [rad]
 };
 

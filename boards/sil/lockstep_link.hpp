@@ -72,7 +72,7 @@ class LockstepLink {
   FrameQueue to_controller_;
   PlantStep step_ = nullptr;
   void* step_ctx_ = nullptr;
-  hal::Nanoseconds now_ = 0;
+  hal::Nanoseconds now_{};
   hal::Nanoseconds next_frame_ = hal::kFramePeriod;
   std::uint32_t missed_ = 0;
 };

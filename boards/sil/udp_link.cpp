@@ -17,7 +17,7 @@ namespace {
 hal::Nanoseconds monotonic_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<hal::Nanoseconds>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+  return hal::from_ns(static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec);
 }
 
 sockaddr_in loopback(std::uint16_t port) {
@@ -92,7 +92,8 @@ Status UdpEndpoint::send_queued() {
 std::size_t UdpEndpoint::recv(std::uint8_t* buf, std::size_t cap, hal::Nanoseconds timeout_ns) {
   if (fd_ < 0) return 0;
   pollfd p{fd_, POLLIN, 0};
-  const int ms = timeout_ns <= 0 ? 0 : static_cast<int>((timeout_ns + 999'999) / 1'000'000);
+  const std::int64_t t = hal::count_ns(timeout_ns);
+  const int ms = t <= 0 ? 0 : static_cast<int>((t + 999'999) / 1'000'000);
   if (::poll(&p, 1, ms) <= 0) return 0;
   const ssize_t r = ::recv(fd_, buf, cap, MSG_DONTWAIT);
   return r > 0 ? static_cast<std::size_t>(r) : 0;
@@ -118,7 +119,7 @@ Status UdpBusPort::wait_next_frame(hal::Nanoseconds& start, std::uint32_t& misse
   }
   pending_[n_pending_++].load(dgram, n);
   // Drain datagrams that piled up: each extra one is a frame the controller was late for.
-  while ((n = ep_.recv(dgram, sizeof dgram, 0)) != 0) {
+  while ((n = ep_.recv(dgram, sizeof dgram, hal::Nanoseconds{})) != 0) {
     ++missed_;
     if (n_pending_ < kBacklog) pending_[n_pending_++].load(dgram, n);
   }
@@ -157,7 +158,7 @@ std::size_t UdpPlantLink::receive(std::uint8_t* buf, std::size_t cap) {
     const std::size_t n = reader_.next(buf, cap);
     if (n != 0) return n;
     std::uint8_t dgram[kMaxDatagram];
-    const std::size_t d = ep_.recv(dgram, sizeof dgram, 0);
+    const std::size_t d = ep_.recv(dgram, sizeof dgram, hal::Nanoseconds{});
     if (d == 0) return 0;
     reader_.load(dgram, d);
   }

@@ -60,7 +60,7 @@ class UdpEndpoint {
 class UdpBusPort final : public hrp4::BusPort {
  public:
   /// timeout: how long wait_next_frame() waits for the plant [ns] (default 4 frames).
-  Status open(std::uint16_t local_port, std::uint16_t plant_port, hal::Nanoseconds timeout = 4 * hal::kFramePeriod);
+  Status open(std::uint16_t local_port, std::uint16_t plant_port, hal::Nanoseconds timeout = hal::kFramePeriod * 4);
   std::uint16_t local_port() const { return ep_.local_port(); }
 
   Status send(const std::uint8_t* f, std::size_t n) override { return ep_.queue(f, n); }
@@ -75,7 +75,7 @@ class UdpBusPort final : public hrp4::BusPort {
   DatagramReader pending_[kBacklog];
   std::size_t n_pending_ = 0;
   std::size_t current_ = 0;
-  hal::Nanoseconds timeout_ = 0;
+  hal::Nanoseconds timeout_{};
   std::uint32_t missed_ = 0;
 };
 

@@ -80,7 +80,7 @@ class BusBoard {
   std::int16_t device_of_address_[256];      ///< 0..n-1 joints, n+k F/T k, n+4 IMU, -1 none
   std::uint32_t frame_counter_ = 0;
   std::uint32_t missed_frames_ = 0;
-  hal::Nanoseconds frame_start_ = 0;
+  hal::Nanoseconds frame_start_{};
 };
 
 }  // namespace cocarry::hrp4

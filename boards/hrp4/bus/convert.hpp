@@ -35,6 +35,15 @@ inline bool to_i32(double x, double lsb, std::int32_t& out) {
   return true;
 }
 
+/// As to_i16 but saturating at the int16 range (a sensor's reading clips); false only for NaN.
+inline bool to_i16_saturating(double x, double lsb, std::int16_t& out) {
+  if (std::isnan(x) || !(lsb > 0.0)) return false;
+  const double r = x / lsb;
+  out = r >= 32767.0 ? std::int16_t{32767} : r <= -32768.0 ? std::int16_t{-32768}
+                                                            : static_cast<std::int16_t>(std::nearbyint(r));
+  return true;
+}
+
 /// counts = offset + direction q counts_per_rad (rounded); false if not representable.
 inline bool rad_to_counts(const JointSpec& j, double q, std::int32_t& out) {
   if (!std::isfinite(q)) return false;

@@ -121,11 +121,13 @@ Status DeviceSide::send_sensors(const DeviceSensors& in) {
     m.seq = tx_seq_[i]++;
     m.alarms = static_cast<std::uint16_t>(s.alarms & hal::alarm::kAll);
     m.cmd_seq = rx_seq_last_[i];
+    // Current and temperature clip like a real driver's measurements; angles never do.
     const double amps = j.torque_constant > 0.0
                             ? static_cast<double>(j.direction) * s.tau / (j.torque_constant * j.gear_ratio)
                             : 0.0;
     if (!rad_to_counts(j, s.q, m.position) || !rad_s_to_counts(j, s.qdot, m.velocity) ||
-        !to_i16(amps, kCurrentLsb, m.current) || !to_i16(s.temperature, kTemperatureLsb, m.temperature)) {
+        !to_i16_saturating(amps, kCurrentLsb, m.current) ||
+        !to_i16_saturating(s.temperature, kTemperatureLsb, m.temperature)) {
       ++health_.range_errors;
       result = Status::kOutOfRange;
       continue;

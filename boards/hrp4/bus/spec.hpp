@@ -145,7 +145,7 @@ constexpr bool check_board_spec(const BoardSpec& b) {
     if (!joint_is_sane(b.joints[i])) return false;
   }
   return model_map_is_bijection(b.joints, b.n_joints, b.n_model_joints) && addresses_unique(b) &&
-         sensors_are_sane(b) && b.stale_timeout > 0 && b.range_margin >= 0.0;
+         sensors_are_sane(b) && b.stale_timeout > hal::Nanoseconds{} && b.range_margin >= 0.0;
 }
 
 }  // namespace cocarry::hrp4

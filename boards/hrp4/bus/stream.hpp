@@ -11,7 +11,7 @@ struct StreamTracker {
   bool stale = true;              ///< no accepted frame within the timeout (true before the first)
   bool ever_fresh = false;
   std::uint16_t last_seq = 0;
-  hal::Nanoseconds last_rx = 0;   ///< when the last frame was accepted [ns]
+  hal::Nanoseconds last_rx{};   ///< when the last frame was accepted [ns]
 };
 
 enum class SeqVerdict : std::uint8_t {
