@@ -59,6 +59,7 @@ UdpEndpoint::~UdpEndpoint() {
 }
 
 Status UdpEndpoint::open(std::uint16_t local_port, std::uint16_t peer_port) {
+  if (fd_ >= 0) return Status::kFault;
   fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (fd_ < 0) return Status::kFault;
   sockaddr_in a = loopback(local_port);

@@ -38,7 +38,7 @@ class UdpEndpoint {
   UdpEndpoint(const UdpEndpoint&) = delete;
   UdpEndpoint& operator=(const UdpEndpoint&) = delete;
   /// Bind 127.0.0.1:local_port (0 = any free port) and aim at 127.0.0.1:peer_port.
-  Status open(std::uint16_t local_port, std::uint16_t peer_port);
+  Status open(std::uint16_t local_port, std::uint16_t peer_port);  ///< kFault if already open
   std::uint16_t local_port() const { return local_port_; }
   void set_peer_port(std::uint16_t p) { peer_port_ = p; }
   /// Queue / send / receive. recv returns bytes (0: nothing within timeout_ns; <0 never).
@@ -62,6 +62,7 @@ class UdpBusPort final : public hrp4::BusPort {
   /// timeout: how long wait_next_frame() waits for the plant [ns] (default 4 frames).
   Status open(std::uint16_t local_port, std::uint16_t plant_port, hal::Nanoseconds timeout = hal::kFramePeriod * 4);
   std::uint16_t local_port() const { return ep_.local_port(); }
+  void set_plant_port(std::uint16_t p) { ep_.set_peer_port(p); }
 
   Status send(const std::uint8_t* f, std::size_t n) override { return ep_.queue(f, n); }
   Status flush() override { return ep_.send_queued(); }

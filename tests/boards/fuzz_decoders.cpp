@@ -1,0 +1,45 @@
+// libFuzzer target for every decoder and for the board's frame intake (clang -fsanitize=fuzzer).
+// The first input byte picks the target; the rest is the frame. Crashes, sanitizer reports and
+// violated properties (an accepted frame that does not re-encode to itself) abort.
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include "boards/hrp4/bus/frames.hpp"
+#include "boards/sil/lockstep_link.hpp"
+#include "boards/sil/sil_board.hpp"
+
+namespace {
+
+using namespace cocarry;
+
+template <class Msg>
+void decode_and_check(const std::uint8_t* data, std::size_t n) {
+  Msg m;
+  if (hrp4::decode(data, n, m) != hrp4::DecodeStatus::kOk) return;
+  std::uint8_t again[hrp4::kMaxFrameSize];
+  if (hrp4::encode(m, again, sizeof again) != n || std::memcmp(again, data, n) != 0) std::abort();
+}
+
+sil::LockstepLink g_link;
+sil::SilBoard g_board(g_link.controller_end());
+hal::SensorFrame g_frame;
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const std::uint8_t* frame = data + 1;
+  const std::size_t n = size - 1;
+  switch (data[0] % 5) {
+    case 0: decode_and_check<hrp4::JointCommandMsg>(frame, n); break;
+    case 1: decode_and_check<hrp4::JointStatusMsg>(frame, n); break;
+    case 2: decode_and_check<hrp4::ForceTorqueMsg>(frame, n); break;
+    case 3: decode_and_check<hrp4::ImuMsg>(frame, n); break;
+    default:
+      (void)g_board.ingest(frame, n);
+      (void)g_board.read(g_frame);
+      break;
+  }
+  return 0;
+}
