@@ -1,5 +1,5 @@
 # fw/core: the firmware core library (Eigen only) and, for tests on Linux, the no-allocation guard.
-cocarry_firmware_library(cocarry_core SOURCES instantiations.cpp)
+cocarry_firmware_library(cocarry_core SOURCES instantiations.cpp spatial.cpp)
 add_library(cocarry::core ALIAS cocarry_core)
 
 # Test-only heap interposer (glibc or ASan): an OBJECT library so that its malloc/operator new

@@ -5,6 +5,7 @@
 #include "fw/core/fixed_matrix.hpp"
 #include "fw/core/fixed_point.hpp"
 #include "fw/core/static_vector.hpp"
+#include "fw/core/time.hpp"
 #include "fw/core/status.hpp"
 
 namespace cocarry::core {
@@ -25,4 +26,8 @@ Status fixed_capacity_smoke(FixedCapacityMatrix<double, 6, 6>& m, FixedCapacityV
   return all_finite(v) ? resize_checked(v, 3) : Status::kInvalidInput;
 }
 
+}  // namespace cocarry::core
+
+namespace cocarry::core {
+template class BasicTickCounter<5000000, 20>;
 }  // namespace cocarry::core
