@@ -23,15 +23,14 @@ cocarry_host_library(cocarry_sim_plant SOURCES
   DEPS PkgConfig::BULLET PkgConfig::URDFDOM)
 target_compile_definitions(cocarry_sim_plant PUBLIC COCARRY_JVRC1_DIR="${COCARRY_JVRC1_DIR}")
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runner/runner.cpp)
 cocarry_host_library(cocarry_sim_runner SOURCES
   runner/scenario.cpp
   runner/runner.cpp
   runner/run_log.cpp
-  DEPS cocarry_sim_plant yaml-cpp)
+  DEPS cocarry_sim_plant cocarry_sil yaml-cpp)
 target_compile_definitions(cocarry_sim_runner PUBLIC COCARRY_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 add_executable(cocarry-sil cli/cocarry_sil_main.cpp)
 target_compile_options(cocarry-sil PRIVATE -Wall -Wextra)
 target_link_libraries(cocarry-sil PRIVATE cocarry_sim_runner)
-endif()
+

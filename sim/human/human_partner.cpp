@@ -50,31 +50,31 @@ Eigen::Vector3d HumanPartner::scripted_force(double t) const {
 
 Wrench HumanPartner::update(double t, double dt, const Eigen::Isometry3d& handle, const Eigen::Vector3d& v_handle,
                             const Eigen::Vector3d& w_handle) {
-  // Hand motion for this step.
   const Eigen::Vector3d heading = s_.heading.normalized();
-  switch (s_.behaviour) {
-    case HumanBehaviour::kLeader: {
+  Wrench w;
+  if (s_.behaviour == HumanBehaviour::kFollower && s_.grip) {
+    // Compliant follower: hand admittance b v_h = F_felt = -f (horizontal), solved implicitly with
+    // the spring-damper f = K e + D (v_h - v) so the loop is stable for any D / b.
+    const Eigen::Vector3d e = hand_.translation() - handle.translation();
+    w.f = s_.k_lin * e - s_.d_lin * v_handle;
+    const double k = 1.0 / (1.0 + s_.d_lin / s_.follower_damping);
+    w.f.x() *= k;
+    w.f.y() *= k;
+    hand_vel_ = Eigen::Vector3d(-w.f.x(), -w.f.y(), 0.0) / s_.follower_damping;
+    hand_.translation() += hand_vel_ * dt;
+  } else {
+    if (s_.behaviour == HumanBehaviour::kLeader) {
       const double target = target_speed(t);
       speed_ += std::clamp(target - speed_, -s_.accel * dt, s_.accel * dt);
       hand_vel_ = speed_ * heading;
-      break;
-    }
-    case HumanBehaviour::kFollower: {
-      // Admittance: the force the object exerts on the hand is -last_.f; move with it.
-      Eigen::Vector3d felt = -last_.f;
-      felt.z() = 0;
-      hand_vel_ = felt / s_.follower_damping;
-      break;
-    }
-    default:
+    } else {
       hand_vel_.setZero();
+    }
+    hand_.translation() += hand_vel_ * dt;
+    if (s_.grip)  // 6D spring-damper from the hand to the handle: f = K (x_h - x) + D (v_h - v)
+      w.f = s_.k_lin * (hand_.translation() - handle.translation()) + s_.d_lin * (hand_vel_ - v_handle);
   }
-  hand_.translation() += hand_vel_ * dt;
-
-  Wrench w;
   if (s_.grip) {
-    // 6D spring-damper from the hand to the handle (eq.: f = K (x_h - x) + D (v_h - v)).
-    w.f = s_.k_lin * (hand_.translation() - handle.translation()) + s_.d_lin * (hand_vel_ - v_handle);
     const Eigen::AngleAxisd e(hand_.linear() * handle.linear().transpose());
     w.n = s_.k_ang * e.angle() * e.axis() - s_.d_ang * w_handle;
   }

@@ -73,7 +73,10 @@ void ServoBank::compute(const std::vector<double>& q, const std::vector<double>&
     if (!active_.servo_on.empty() && !active_.servo_on[j]) continue;
     const double s = active_.gain_scale.empty() ? 1.0 : active_.gain_scale[j];
     const ServoGains& g = gains_[j];
-    double t = s * (g.kp * (ref_[j] - encoder(q[j])) + g.kd * (ref_vel_[j] - qd[j]));
+    const double kp = active_.kp.empty() ? g.kp : active_.kp[j];
+    const double kd = active_.kd.empty() ? g.kd : active_.kd[j];
+    const double vref = active_.qd_ref.empty() ? ref_vel_[j] : active_.qd_ref[j];
+    double t = s * (kp * (ref_[j] - encoder(q[j])) + kd * (vref - qd[j]));
     if (!active_.tau_ff.empty()) t += active_.tau_ff[j];
     tau[j] = std::clamp(t, -g.torque_limit, g.torque_limit);
   }

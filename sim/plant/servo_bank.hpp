@@ -36,6 +36,8 @@ struct JointCommand {
   std::vector<double> tau_ff;         ///< [N m] feed-forward torque (may be empty)
   std::vector<double> gain_scale;     ///< multiplies kp and kd per joint (may be empty)
   std::vector<std::uint8_t> servo_on; ///< 0 = servo off (zero torque); empty = all on
+  std::vector<double> kp, kd;         ///< per-joint gains from the bus (empty = group defaults)
+  std::vector<double> qd_ref;         ///< [rad/s] velocity reference (empty = slew rate of q_ref)
 };
 
 class ServoBank {

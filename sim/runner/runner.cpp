@@ -1,0 +1,388 @@
+#include "sim/runner/runner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+namespace cocarry::sim {
+namespace {
+
+constexpr int kStepsPerTick = 5;  // 5 ms controller tick / 1 ms plant step
+
+Eigen::Isometry3d palm_offset(bool right) {
+  // rsdf/jvrc1/{r,l}_wrist.rsdf gripper surface origin in the wrist (= F/T sensor) frame.
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(0.0, right ? 0.0085 : -0.0085, -0.095);
+  return t;
+}
+
+Eigen::Vector3d rpy_of(const Eigen::Matrix3d& R) {
+  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+                         std::atan2(R(1, 0), R(0, 0)));
+}
+
+void json_num(std::ostringstream& o, const char* key, double v, bool comma = true) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", std::isfinite(v) ? v : 0.0);
+  o << "  \"" << key << "\": " << buf << (comma ? ",\n" : "\n");
+}
+
+}  // namespace
+
+std::string RunSummary::to_json() const {
+  std::ostringstream o;
+  o << "{\n  \"scenario\": \"" << scenario << "\",\n";
+  json_num(o, "duration_s", duration);
+  json_num(o, "ticks", static_cast<double>(ticks));
+  json_num(o, "plant_steps", static_cast<double>(plant_steps));
+  json_num(o, "wall_time_s", wall_time);
+  json_num(o, "real_time_factor", real_time_factor);
+  json_num(o, "us_per_plant_step", us_per_plant_step);
+  o << "  \"fell\": " << (fell ? "true" : "false") << ",\n";
+  json_num(o, "max_foot_drift_mm", max_foot_drift_mm);
+  json_num(o, "robot_weight_N", weight);
+  json_num(o, "ankle_fz_sum_N", ankle_fz_sum);
+  json_num(o, "ankle_error_pct", ankle_error_pct);
+  json_num(o, "object_weight_N", object_weight);
+  json_num(o, "wrist_fz_sum_N", wrist_fz_sum);
+  o << "  \"grasped\": " << (grasped ? "true" : "false") << ",\n";
+  o << "  \"grasp_message\": \"" << grasp_message << "\",\n";
+  o << "  \"human_force_mean_N\": [" << human_force_mean[0] << ", " << human_force_mean[1] << ", " << human_force_mean[2] << "],\n";
+  json_num(o, "human_force_max_N", human_force_max);
+  json_num(o, "object_travel_m", object_travel);
+  json_num(o, "board_frames_ok", board_frames_ok);
+  json_num(o, "board_errors", board_errors, false);
+  o << "}\n";
+  return o.str();
+}
+
+std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
+  std::unique_ptr<Runner> r(new Runner());
+  r->sc_ = sc;
+  const std::string urdf = sc.urdf.empty() ? default_urdf_path() : sc.urdf;
+  if (!load_robot_description(urdf, LoadOptions{}, r->desc_, error)) return nullptr;
+  r->plant_ = Plant::create(r->desc_, sc.plant, error);
+  if (!r->plant_) return nullptr;
+  Plant& p = *r->plant_;
+  const int n = p.num_joints();
+
+  // Postures: default standing posture, overridden by the scenario; the controller's target.
+  std::map<std::string, double> posture = default_standing_posture();
+  for (const auto& [k, v] : sc.posture) posture[k] = v;
+  r->q0_.assign(static_cast<std::size_t>(n), 0.0);
+  for (const auto& [k, v] : posture) {
+    const int b = r->desc_.body_of_joint(k);
+    if (b < 1) {
+      error = sc.source + ": robot.posture: unknown joint '" + k + "'";
+      return nullptr;
+    }
+    r->q0_[static_cast<std::size_t>(b - 1)] = v;
+  }
+  r->q_target_ = r->q0_;
+  for (const auto& [k, v] : sc.target_posture) {
+    const int b = r->desc_.body_of_joint(k);
+    if (b < 1) {
+      error = sc.source + ": controller.target: unknown joint '" + k + "'";
+      return nullptr;
+    }
+    r->q_target_[static_cast<std::size_t>(b - 1)] = v;
+  }
+  p.stand(r->q0_, sc.x, sc.y, sc.yaw);
+
+  for (const auto& name : p.joint_names()) {
+    const int bus = sil::jvrc_bus_index(name.c_str());
+    if (bus < 0) {
+      error = "joint '" + name + "' is not on the JVRC-1 SIL bus";
+      return nullptr;
+    }
+    r->bus_of_model_.push_back(bus);
+  }
+
+  if (sc.has_object) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = (Eigen::AngleAxisd(sc.yaw + sc.object_rpy.z(), Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(sc.object_rpy.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(sc.object_rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+    if (sc.object_pose_given) {
+      pose.translation() = sc.object_position;
+    } else if (sc.grasp == GraspType::kHands && !sc.grasp_hands.empty()) {
+      // Handles meet the palms: the midpoint of the used handles at the midpoint of the palms.
+      Eigen::Vector3d palms = Eigen::Vector3d::Zero(), handles = Eigen::Vector3d::Zero();
+      for (const auto& h : sc.grasp_hands) {
+        const bool right = h == "right";
+        palms += (p.frame_pose(right ? "rhsensor" : "lhsensor") * palm_offset(right)).translation();
+        handles += sc.object.handles.at("robot_" + h).translation();
+      }
+      const double k = 1.0 / static_cast<double>(sc.grasp_hands.size());
+      pose.translation() = palms * k - pose.linear() * handles * k;
+    } else {
+      pose.translation() = Eigen::Vector3d(sc.x + 0.6, sc.y, 0.5);
+    }
+    const int mask = kGroupGround | (sc.grasp == GraspType::kBody ? kGroupBodyContact : 0);
+    r->object_ = std::make_unique<CarriedObject>(p.world(), sc.object, pose, mask);
+    r->object_start_ = pose;
+    if (sc.has_human) {
+      r->human_ = std::make_unique<HumanPartner>(sc.human);
+      r->human_->reset(r->object_->handle_pose(sc.human_handle));
+    }
+  }
+  Runner* self = r.get();
+  p.add_pre_step([self](Plant&) { self->before_step(); });
+  r->link_.set_plant_step(&Runner::plant_step, self);
+  r->controller_ = [self](const hal::SensorFrame& in, double t, hal::CommandFrame& out) { self->posture_hold(in, t, out); };
+
+  const std::size_t nj = static_cast<std::size_t>(n);
+  r->servo_cmd_.q_ref.assign(nj, 0.0);
+  r->servo_cmd_.qd_ref.assign(nj, 0.0);
+  r->servo_cmd_.tau_ff.assign(nj, 0.0);
+  r->servo_cmd_.kp.assign(nj, 0.0);
+  r->servo_cmd_.kd.assign(nj, 0.0);
+  r->servo_cmd_.servo_on.assign(nj, 0);
+  return r;
+}
+
+Runner::~Runner() {
+  for (int id : grasp_ids_) plant_->detach(id);
+  human_.reset();
+  object_.reset();
+}
+
+void Runner::posture_hold(const hal::SensorFrame&, double t, hal::CommandFrame& out) const {
+  const double s = std::clamp((t - sc_.posture_start) / sc_.posture_ramp, 0.0, 1.0);
+  const double a = s * s * (3 - 2 * s);  // smooth ramp, zero velocity at both ends
+  const int n = static_cast<int>(q0_.size());
+  out.n_joints = static_cast<std::uint16_t>(n);
+  out.power_on = true;
+  out.clear_alarms = false;
+  for (int j = 0; j < n; ++j) {
+    hal::JointCommand& c = out.joints[j];
+    const std::size_t jj = static_cast<std::size_t>(j);
+    c.q_ref = q0_[jj] + a * (q_target_[jj] - q0_[jj]);
+    c.qdot_ref = 0;
+    c.tau_ff = 0;
+    c.kp = plant_->servos().gains(j).kp;
+    c.kd = plant_->servos().gains(j).kd;
+    c.mode = hal::ControlMode::kPosition;
+    c.servo_on = true;
+  }
+}
+
+void Runner::plant_step(void* self) { static_cast<Runner*>(self)->plant_frame(); }
+
+void Runner::plant_frame() {
+  Plant& p = *plant_;
+  // 1. Commands from the bus -> servos (fingers are locked in the plant: their commands are ignored).
+  port_.receive_commands(cmds_);
+  bool any = false;
+  for (std::size_t j = 0; j < bus_of_model_.size(); ++j) {
+    const sil::PlantJointCommand& c = cmds_.joints[bus_of_model_[j]];
+    if (!c.received) continue;
+    any = true;
+    const bool on = c.power_on && c.servo_on && c.mode != hal::ControlMode::kFree;
+    const bool position = c.mode == hal::ControlMode::kPosition;
+    servo_cmd_.q_ref[j] = c.q_ref;
+    servo_cmd_.qd_ref[j] = c.qdot_ref;
+    servo_cmd_.tau_ff[j] = c.tau_ff;
+    servo_cmd_.kp[j] = position ? c.kp : 0.0;
+    servo_cmd_.kd[j] = position ? c.kd : 0.0;
+    servo_cmd_.servo_on[j] = on ? 1 : 0;
+  }
+  if (any) p.command(servo_cmd_);
+  // 2. Five 1 ms plant steps.
+  for (int k = 0; k < kStepsPerTick; ++k) p.step();
+  // 3. Sensors -> bus frames.
+  const SensorState& s = p.sensors();
+  for (int b = 0; b < sil::kJvrcBusJoints; ++b) {
+    sens_.joints[b] = sil::PlantJointState{};
+    sens_.joints[b].q = sil::kJvrcJointTable[b].hold_position;
+  }
+  for (std::size_t j = 0; j < bus_of_model_.size(); ++j) {
+    sil::PlantJointState& js = sens_.joints[bus_of_model_[j]];
+    js.q = s.q[j];
+    js.qdot = s.qd[j];
+    js.tau = s.tau[j];
+  }
+  for (int k = 0; k < kNumFt; ++k)
+    for (int i = 0; i < 3; ++i) {
+      sens_.ft[k][i] = s.ft[static_cast<std::size_t>(k)].f(i);
+      sens_.ft[k][3 + i] = s.ft[static_cast<std::size_t>(k)].n(i);
+    }
+  for (int i = 0; i < 3; ++i) {
+    sens_.gyro[i] = s.gyro(i);
+    sens_.accel[i] = s.accel(i);
+  }
+  port_.send_sensors(sens_);
+}
+
+void Runner::try_grasp() {
+  grasp_done_ = true;
+  if (!object_ || sc_.grasp == GraspType::kNone) return;
+  Plant& p = *plant_;
+  for (const auto& h : sc_.grasp_hands) {
+    const bool right = h == "right";
+    const Eigen::Isometry3d palm = p.frame_pose(right ? "rhsensor" : "lhsensor") * palm_offset(right);
+    const Eigen::Isometry3d handle = object_->handle_pose("robot_" + h);
+    const double d = (palm.translation() - handle.translation()).norm();
+    if (d > sc_.grasp_capture) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "%s hand %.3f m from its handle (capture %.3f m): not grasped; ", h.c_str(), d,
+                    sc_.grasp_capture);
+      grasp_message_ += buf;
+      continue;
+    }
+    grasp_ids_.push_back(p.attach(p.ft_body(right ? kFtRightHand : kFtLeftHand), object_->body(), -1, palm));
+  }
+}
+
+void Runner::before_step() {
+  if (!object_) return;
+  const double t = plant_->time();
+  const double dt = plant_->settings().dt;
+  if (!grasp_done_ && t >= sc_.grasp_time) try_grasp();
+  if (t < sc_.grasp_time) {
+    // Before the squeeze completes the object is held still where it was placed.
+    btMultiBody* b = object_->body();
+    b->setBaseWorldTransform(to_bt(object_start_));
+    b->setBaseVel(btVector3(0, 0, 0));
+    b->setBaseOmega(btVector3(0, 0, 0));
+    b->addBaseForce(btVector3(0, 0, object_->spec().mass * plant_->settings().gravity));
+  }
+  if (human_) {
+    const Eigen::Isometry3d h = object_->handle_pose(sc_.human_handle);
+    const Wrench w = human_->update(t, dt, h, object_->point_velocity(h.translation()), object_->angular_velocity());
+    object_->apply(w, h.translation());
+  }
+}
+
+void Runner::tick() {
+  board_.wait_next_frame();
+  board_.read(frame_);
+  cmd_.stamp = frame_.cycle.stamp;
+  controller_(frame_, plant_->time(), cmd_);
+  board_.write(cmd_);
+}
+
+void Runner::log_columns(RunLog& log) const {
+  std::vector<std::string> c = {"t", "base_x", "base_y", "base_z", "base_roll", "base_pitch", "base_yaw",
+                                "com_x", "com_y", "com_z", "rfoot_x", "rfoot_y", "rfoot_z", "lfoot_x", "lfoot_y", "lfoot_z"};
+  for (int k = 0; k < kNumFt; ++k)
+    for (const char* a : {"fx", "fy", "fz", "nx", "ny", "nz"}) c.push_back(std::string("ft_") + ft_site_name(k) + "_" + a);
+  for (const char* a : {"ankle_fz_world", "wrist_fz_world", "gyro_x", "gyro_y", "gyro_z", "acc_x", "acc_y", "acc_z",
+                        "obj_x", "obj_y", "obj_z", "obj_vx", "obj_vy", "obj_vz", "hand_x", "hand_y", "hand_z",
+                        "human_fx", "human_fy", "human_fz", "human_nx", "human_ny", "human_nz", "human_speed"})
+    c.push_back(a);
+  for (const auto& n : plant_->joint_names()) c.push_back("q_" + n);
+  for (const auto& n : plant_->joint_names()) c.push_back("tau_" + n);
+  log.set_columns(std::move(c));
+}
+
+void Runner::log_row(RunLog& log) const {
+  const Plant& p = *plant_;
+  std::vector<double> r;
+  r.reserve(log.columns().size());
+  const Eigen::Isometry3d base = p.robot().body_pose(0);
+  const Eigen::Vector3d rpy = rpy_of(base.linear());
+  const Eigen::Vector3d com = p.com();
+  const Eigen::Vector3d rf = p.frame_pose("rfsensor").translation(), lf = p.frame_pose("lfsensor").translation();
+  r.push_back(p.time());
+  for (const Eigen::Vector3d& v : {Eigen::Vector3d(base.translation()), rpy, com, rf, lf})
+    for (int i = 0; i < 3; ++i) r.push_back(v(i));
+  const SensorState& s = p.sensors();
+  for (int k = 0; k < kNumFt; ++k) {
+    for (int i = 0; i < 3; ++i) r.push_back(s.ft[static_cast<std::size_t>(k)].f(i));
+    for (int i = 0; i < 3; ++i) r.push_back(s.ft[static_cast<std::size_t>(k)].n(i));
+  }
+  r.push_back(p.ft_world(kFtRightFoot).f.z() + p.ft_world(kFtLeftFoot).f.z());
+  r.push_back(p.ft_world(kFtRightHand).f.z() + p.ft_world(kFtLeftHand).f.z());
+  for (int i = 0; i < 3; ++i) r.push_back(s.gyro(i));
+  for (int i = 0; i < 3; ++i) r.push_back(s.accel(i));
+  Eigen::Vector3d op = Eigen::Vector3d::Zero(), ov = op, hp = op;
+  Wrench hw;
+  double hs = 0;
+  if (object_) {
+    op = object_->pose().translation();
+    ov = object_->velocity();
+  }
+  if (human_) {
+    hp = human_->hand().translation();
+    hw = human_->last_wrench();
+    hs = human_->commanded_speed();
+  }
+  for (const Eigen::Vector3d& v : {op, ov, hp, hw.f, hw.n})
+    for (int i = 0; i < 3; ++i) r.push_back(v(i));
+  r.push_back(hs);
+  for (double q : s.q) r.push_back(q);
+  for (double t : s.tau) r.push_back(t);
+  log.add_row(std::move(r));
+}
+
+RunSummary Runner::run(const RunOptions& options, RunLog* log) {
+  RunSummary sum;
+  sum.scenario = sc_.name;
+  Plant& p = *plant_;
+  const double g = p.settings().gravity;
+  sum.weight = desc_.total_mass * g;
+  sum.object_weight = object_ ? object_->spec().mass * g : 0.0;
+  const long ticks = std::lround(sc_.duration / 0.005);
+  if (log) log_columns(*log);
+  const Eigen::Vector3d rf0 = p.frame_pose("rfsensor").translation(), lf0 = p.frame_pose("lfsensor").translation();
+  const double base_z0 = p.robot().body_pose(0).translation().z();
+  double ankle_acc = 0, wrist_acc = 0, hf_acc[3] = {0, 0, 0};
+  long window = 0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto last_progress = 0.0;
+  for (long k = 0; k < ticks; ++k) {
+    tick();
+    const double t = p.time();
+    const Eigen::Isometry3d base = p.robot().body_pose(0);
+    if (base.translation().z() < 0.6 * base_z0 || base.linear()(2, 2) < std::cos(0.6)) sum.fell = true;
+    sum.max_foot_drift_mm = std::max({sum.max_foot_drift_mm, 1e3 * (p.frame_pose("rfsensor").translation() - rf0).norm(),
+                                      1e3 * (p.frame_pose("lfsensor").translation() - lf0).norm()});
+    if (human_) sum.human_force_max = std::max(sum.human_force_max, human_->last_wrench().f.norm());
+    if (t > sc_.duration - 1.0 + 1e-9) {
+      ankle_acc += p.ft_world(kFtRightFoot).f.z() + p.ft_world(kFtLeftFoot).f.z();
+      wrist_acc += p.ft_world(kFtRightHand).f.z() + p.ft_world(kFtLeftHand).f.z();
+      if (human_)
+        for (int i = 0; i < 3; ++i) hf_acc[i] += human_->last_wrench().f(i);
+      ++window;
+    }
+    if (log && k % sc_.log_every_ticks == 0) log_row(*log);
+    if (options.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds((k + 1) * 5'000'000L));
+    if (options.progress && t - last_progress >= options.progress_every - 1e-9) {
+      last_progress = t;
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "[%s] t = %6.2f / %.2f s   real-time factor %5.1fx\n", sc_.name.c_str(), t, sc_.duration,
+                    wall > 0 ? t / wall : 0.0);
+      *options.progress << buf << std::flush;
+    }
+  }
+  sum.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  sum.duration = p.time();
+  sum.ticks = ticks;
+  sum.plant_steps = ticks * kStepsPerTick;
+  sum.real_time_factor = sum.wall_time > 0 ? sum.duration / sum.wall_time : 0;
+  sum.us_per_plant_step = 1e6 * sum.wall_time / static_cast<double>(std::max(1L, sum.plant_steps));
+  if (window > 0) {
+    sum.ankle_fz_sum = ankle_acc / static_cast<double>(window);
+    sum.wrist_fz_sum = wrist_acc / static_cast<double>(window);
+    for (int i = 0; i < 3; ++i) sum.human_force_mean[i] = hf_acc[i] / static_cast<double>(window);
+  }
+  // What the feet should carry: the robot plus whatever the hands and body carry (the object's
+  // weight minus what the human holds up).
+  const double expected = sum.weight + (object_ ? sum.object_weight - sum.human_force_mean[2] : 0.0);
+  sum.ankle_error_pct = 100.0 * std::abs(sum.ankle_fz_sum - expected) / expected;
+  sum.grasped = object_ && sc_.grasp != GraspType::kNone && grasp_done_ &&
+                static_cast<int>(grasp_ids_.size()) == static_cast<int>(sc_.grasp_hands.size());
+  sum.grasp_message = grasp_message_;
+  if (object_) sum.object_travel = (object_->pose().translation() - object_start_.translation()).head<2>().norm();
+  const hal::BusHealth& h = board_.health();
+  sum.board_frames_ok = h.frames_ok;
+  sum.board_errors = h.length_errors + h.header_errors + h.crc_errors + h.frames_lost + h.duplicates + h.range_errors +
+                     h.send_errors + h.rejected_commands;
+  return sum;
+}
+
+}  // namespace cocarry::sim

@@ -1,0 +1,113 @@
+#pragma once
+// The lockstep scenario runner. Every 5 ms tick:
+//   1. SilBoard::wait_next_frame() runs the plant's step function through sil::LockstepLink:
+//      decode the command frames (sil::PlantPort), apply them to the servos, step Bullet 5 x 1 ms
+//      (human partner and grasp logic before each step), encode the sensor frames;
+//   2. SilBoard::read() -> hal::SensorFrame, the controller callback -> hal::CommandFrame,
+//      SilBoard::write();
+//   3. a log row.
+// Deterministic: no clocks or threads touch the simulation; the same scenario gives the same log.
+// The controller is pluggable; the default is a posture-holding PD (target posture by a ramp).
+#include <chrono>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "boards/sil/lockstep_link.hpp"
+#include "boards/sil/plant_port.hpp"
+#include "boards/sil/sil_board.hpp"
+#include "sim/human/human_partner.hpp"
+#include "sim/objects/carried_object.hpp"
+#include "sim/plant/plant.hpp"
+#include "sim/runner/run_log.hpp"
+#include "sim/runner/scenario.hpp"
+
+namespace cocarry::sim {
+
+/// One controller tick: sensor frame in, command frame out (firmware model joint order).
+using Controller = std::function<void(const hal::SensorFrame& in, double t, hal::CommandFrame& out)>;
+
+struct RunOptions {
+  bool realtime = false;          ///< free-running: pace ticks to the wall clock (timing tests)
+  std::ostream* progress = nullptr;  ///< progress lines (sim time, real-time factor); nullptr = quiet
+  double progress_every = 1.0;    ///< [s] of simulated time between progress lines
+};
+
+struct RunSummary {
+  std::string scenario;
+  double duration = 0;            ///< [s] simulated
+  long ticks = 0, plant_steps = 0;
+  double wall_time = 0;           ///< [s]
+  double real_time_factor = 0;    ///< simulated / wall
+  double us_per_plant_step = 0;   ///< wall [us] per 1 ms plant step (incl. runner and board)
+  bool fell = false;
+  double max_foot_drift_mm = 0;   ///< max over both feet of |p(t) - p(0)|
+  double weight = 0;              ///< robot weight m g [N]
+  double ankle_fz_sum = 0;        ///< mean over the last second, world z [N]
+  double ankle_error_pct = 0;     ///< |ankle sum - (robot + carried load) weight| / that weight [%]
+  double object_weight = 0;       ///< [N]
+  double wrist_fz_sum = 0;        ///< mean over the last second, world z [N] (negative: load pulls down)
+  bool grasped = false;           ///< every requested hand grasp was made
+  std::string grasp_message;
+  double human_force_mean[3] = {0, 0, 0};  ///< last second, world [N]
+  double human_force_max = 0;     ///< max |f| over the run [N]
+  double object_travel = 0;       ///< object displacement in x,y over the run [m]
+  unsigned board_frames_ok = 0, board_errors = 0;
+  std::string to_json() const;
+};
+
+class Runner {
+ public:
+  static std::unique_ptr<Runner> create(const Scenario& sc, std::string& error);
+  ~Runner();
+
+  void set_controller(Controller c) { controller_ = std::move(c); }
+  /// The default posture-hold controller's command for time t.
+  void posture_hold(const hal::SensorFrame& in, double t, hal::CommandFrame& out) const;
+  /// Runs the whole scenario; fills `log` when given.
+  RunSummary run(const RunOptions& options, RunLog* log);
+  /// One 5 ms tick (exposed for tests).
+  void tick();
+
+  Plant& plant() { return *plant_; }
+  CarriedObject* object() { return object_.get(); }
+  HumanPartner* human() { return human_.get(); }
+  const Scenario& scenario() const { return sc_; }
+  const hal::SensorFrame& last_frame() const { return frame_; }
+  const std::vector<double>& initial_posture() const { return q0_; }
+  double time() const { return plant_->time(); }
+
+ private:
+  Runner() : board_(link_.controller_end()), port_(link_.plant_end()) {}
+  static void plant_step(void* self);
+  void plant_frame();
+  void before_step();
+  void try_grasp();
+  void log_columns(RunLog& log) const;
+  void log_row(RunLog& log) const;
+
+  Scenario sc_;
+  RobotDescription desc_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<CarriedObject> object_;
+  std::unique_ptr<HumanPartner> human_;
+  Eigen::Isometry3d object_start_ = Eigen::Isometry3d::Identity();
+  std::vector<int> grasp_ids_;
+  bool grasp_done_ = false;
+  std::string grasp_message_;
+  std::vector<double> q0_, q_target_;
+  std::vector<int> bus_of_model_;
+  Controller controller_;
+
+  sil::LockstepLink link_;
+  sil::SilBoard board_;
+  sil::PlantPort port_;
+  sil::PlantCommands cmds_;
+  sil::PlantSensors sens_;
+  hal::SensorFrame frame_;
+  hal::CommandFrame cmd_;
+  JointCommand servo_cmd_;
+};
+
+}  // namespace cocarry::sim

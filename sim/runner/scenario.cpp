@@ -1,0 +1,323 @@
+#include "sim/runner/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace cocarry::sim {
+namespace {
+
+struct ParseError {
+  std::string message;
+  int line;  // 1-based, 0 = unknown
+};
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+[[noreturn]] void fail(const YAML::Node& n, const std::string& msg) { throw ParseError{msg, line_of(n)}; }
+
+double as_number(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) fail(n, "key '" + key + "': expected a number");
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(n, "key '" + key + "': expected a number, got '" + n.Scalar() + "'");
+  }
+}
+
+std::string as_string(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) fail(n, "key '" + key + "': expected a string");
+  return n.Scalar();
+}
+
+bool as_bool(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) fail(n, "key '" + key + "': expected true/false");
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(n, "key '" + key + "': expected true/false, got '" + n.Scalar() + "'");
+  }
+}
+
+std::vector<double> as_numbers(const YAML::Node& n, const std::string& key, std::size_t size) {
+  if (!n.IsSequence() || (size && n.size() != size))
+    fail(n, "key '" + key + "': expected a list of " + std::to_string(size) + " numbers");
+  std::vector<double> v;
+  for (const auto& e : n) v.push_back(as_number(e, key));
+  return v;
+}
+
+Eigen::Vector3d as_vec3(const YAML::Node& n, const std::string& key) {
+  auto v = as_numbers(n, key, 3);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+// A mapping whose keys must all be known: unknown keys are an error naming key and line.
+class Section {
+ public:
+  Section(const YAML::Node& n, std::string path) : n_(n), path_(std::move(path)) {
+    if (!n_.IsMap()) fail(n_, "'" + path_ + "' must be a mapping");
+  }
+  bool has(const std::string& k) {
+    used_.insert(k);
+    return static_cast<bool>(n_[k]);
+  }
+  YAML::Node get(const std::string& k) {
+    used_.insert(k);
+    return n_[k];
+  }
+  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+  double number(const std::string& k, double def) { return has(k) ? as_number(get(k), key(k)) : def; }
+  int integer(const std::string& k, int def) {
+    if (!has(k)) return def;
+    const double v = as_number(get(k), key(k));
+    if (v != static_cast<int>(v)) fail(get(k), "key '" + key(k) + "': expected an integer");
+    return static_cast<int>(v);
+  }
+  double positive(const std::string& k, double def) {
+    const double v = number(k, def);
+    if (!(v > 0)) fail(has(k) ? get(k) : n_, "key '" + key(k) + "': must be > 0");
+    return v;
+  }
+  double non_negative(const std::string& k, double def) {
+    const double v = number(k, def);
+    if (!(v >= 0)) fail(has(k) ? get(k) : n_, "key '" + key(k) + "': must be >= 0");
+    return v;
+  }
+  std::string string(const std::string& k, const std::string& def) { return has(k) ? as_string(get(k), key(k)) : def; }
+  bool boolean(const std::string& k, bool def) { return has(k) ? as_bool(get(k), key(k)) : def; }
+  void finish() const {
+    for (const auto& kv : n_) {
+      const std::string k = kv.first.Scalar();
+      if (!used_.count(k)) fail(kv.first, "unknown key '" + key(k) + "'");
+    }
+  }
+  const YAML::Node& node() const { return n_; }
+
+ private:
+  YAML::Node n_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+std::map<std::string, double> joint_map(const YAML::Node& n, const std::string& key) {
+  if (!n.IsMap()) fail(n, "key '" + key + "': expected a mapping joint: angle");
+  std::map<std::string, double> m;
+  for (const auto& kv : n) m[kv.first.Scalar()] = as_number(kv.second, key + "." + kv.first.Scalar());
+  return m;
+}
+
+void parse_plant(Section s, PlantSettings& p) {
+  p.solver_iterations = s.integer("solver_iterations", p.solver_iterations);
+  if (p.solver_iterations < 1) fail(s.get("solver_iterations"), "key 'plant.solver_iterations': must be >= 1");
+  p.residual_threshold = s.non_negative("residual_threshold", p.residual_threshold);
+  p.contact_erp = s.positive("contact_erp", p.contact_erp);
+  p.ground_friction = s.positive("ground_friction", p.ground_friction);
+  p.build.hull_shapes = s.string("collision_shapes", "boxes") == "hulls";
+  p.servo.latency_ticks = s.integer("latency_ticks", p.servo.latency_ticks);
+  if (p.servo.latency_ticks < 0) fail(s.get("latency_ticks"), "key 'plant.latency_ticks': must be >= 0");
+  p.servo.encoder_resolution = s.non_negative("encoder_resolution", p.servo.encoder_resolution);
+  if (s.has("noise")) {
+    Section n(s.get("noise"), s.key("noise"));
+    NoiseSettings& ns = p.noise;
+    ns.ft_force_std = n.non_negative("ft_force_std", 0);
+    ns.ft_torque_std = n.non_negative("ft_torque_std", 0);
+    ns.ft_force_bias = n.non_negative("ft_force_bias", 0);
+    ns.ft_torque_bias = n.non_negative("ft_torque_bias", 0);
+    ns.gyro_std = n.non_negative("gyro_std", 0);
+    ns.gyro_bias = n.non_negative("gyro_bias", 0);
+    ns.accel_std = n.non_negative("accel_std", 0);
+    ns.accel_bias = n.non_negative("accel_bias", 0);
+    ns.seed = static_cast<std::uint64_t>(n.integer("seed", 1));
+    n.finish();
+  }
+  s.finish();
+}
+
+void parse_object(Section s, Scenario& sc) {
+  if (!s.has("kind")) fail(s.node(), "missing key 'object.kind'");
+  ObjectKind kind;
+  const std::string k = s.string("kind", "");
+  if (!parse_object_kind(k, kind)) fail(s.get("kind"), "key 'object.kind': unknown object '" + k + "' (box, stretcher, bucket, pipe, table)");
+  sc.has_object = true;
+  sc.object = default_object(kind);
+  sc.object.mass = s.positive("mass", sc.object.mass);
+  if (s.has("size")) sc.object.size = as_vec3(s.get("size"), "object.size");
+  sc.object.friction = s.positive("friction", sc.object.friction);
+  if (s.has("handles")) {
+    Section h(s.get("handles"), "object.handles");
+    for (const auto& kv : h.node()) {
+      const std::string name = kv.first.Scalar();
+      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+      t.translation() = as_vec3(h.get(name), h.key(name));
+      sc.object.handles[name] = t;
+    }
+  }
+  if (s.has("position")) {
+    sc.object_pose_given = true;
+    sc.object_position = as_vec3(s.get("position"), "object.position");
+  }
+  if (s.has("rpy")) sc.object_rpy = as_vec3(s.get("rpy"), "object.rpy");
+  if (s.has("grasp")) {
+    Section g(s.get("grasp"), "object.grasp");
+    const std::string type = g.string("type", "hands");
+    if (type == "hands") sc.grasp = GraspType::kHands;
+    else if (type == "body") sc.grasp = GraspType::kBody;
+    else if (type == "none") sc.grasp = GraspType::kNone;
+    else fail(g.get("type"), "key 'object.grasp.type': expected hands, body or none");
+    sc.grasp_hands = {"right", "left"};
+    if (g.has("hands")) {
+      sc.grasp_hands.clear();
+      const YAML::Node hands = g.get("hands");
+      if (!hands.IsSequence()) fail(hands, "key 'object.grasp.hands': expected a list of right/left");
+      for (const auto& h : hands) {
+        const std::string v = as_string(h, "object.grasp.hands");
+        if (v != "right" && v != "left") fail(h, "key 'object.grasp.hands': expected right or left, got '" + v + "'");
+        sc.grasp_hands.push_back(v);
+      }
+    }
+    sc.grasp_time = g.non_negative("time", 0.0);
+    sc.grasp_capture = g.positive("capture_distance", sc.grasp_capture);
+    g.finish();
+  }
+  for (const auto& h : sc.grasp_hands)
+    if (sc.grasp != GraspType::kNone && !sc.object.handles.count("robot_" + h))
+      fail(s.node(), "object '" + k + "' has no handle 'robot_" + h + "'");
+  s.finish();
+}
+
+void parse_human(Section s, Scenario& sc) {
+  HumanSettings& h = sc.human;
+  sc.has_human = true;
+  const std::string b = s.string("behaviour", "hold");
+  if (!parse_human_behaviour(b, h.behaviour))
+    fail(s.get("behaviour"), "key 'human.behaviour': unknown behaviour '" + b + "' (hold, leader, follower, scripted)");
+  sc.human_handle = s.string("handle", "human");
+  h.grip = s.boolean("grip", true);
+  h.k_lin = s.positive("stiffness", h.k_lin);
+  h.d_lin = s.non_negative("damping", h.d_lin);
+  h.k_ang = s.non_negative("angular_stiffness", h.k_ang);
+  h.d_ang = s.non_negative("angular_damping", h.d_ang);
+  h.speed = s.number("speed", h.speed);
+  if (s.has("heading")) h.heading = as_vec3(s.get("heading"), "human.heading");
+  h.accel = s.positive("accel", h.accel);
+  h.start = s.non_negative("start", h.start);
+  h.follower_damping = s.positive("follower_damping", h.follower_damping);
+  if (s.has("pauses")) {
+    const YAML::Node p = s.get("pauses");
+    if (!p.IsSequence()) fail(p, "key 'human.pauses': expected a list of [t0, t1]");
+    for (const auto& e : p) {
+      auto v = as_numbers(e, "human.pauses", 2);
+      if (v[1] < v[0]) fail(e, "key 'human.pauses': t1 < t0");
+      h.pauses.push_back(Pause{v[0], v[1]});
+    }
+  }
+  if (s.has("forces")) {
+    const YAML::Node f = s.get("forces");
+    if (!f.IsSequence()) fail(f, "key 'human.forces': expected a list of {t0, t1, force, ramp}");
+    for (const auto& e : f) {
+      Section fs(e, "human.forces[]");
+      ForceSegment seg;
+      seg.t0 = fs.non_negative("t0", 0);
+      seg.t1 = fs.number("t1", 1e9);
+      if (!fs.has("force")) fail(e, "missing key 'human.forces[].force'");
+      seg.force = as_vec3(fs.get("force"), "human.forces[].force");
+      seg.ramp = fs.non_negative("ramp", seg.ramp);
+      fs.finish();
+      h.forces.push_back(seg);
+    }
+  }
+  if (!sc.has_object) fail(s.node(), "'human' needs an 'object' to hold");
+  if (!sc.object.handles.count(sc.human_handle))
+    fail(s.node(), "object has no handle '" + sc.human_handle + "' for the human");
+  s.finish();
+}
+
+void parse_root(const YAML::Node& root, Scenario& sc) {
+  Section s(root, "");
+  sc.name = s.string("name", sc.name);
+  if (!s.has("duration")) fail(root, "missing key 'duration'");
+  sc.duration = s.positive("duration", 10.0);
+  if (s.has("robot")) {
+    Section r(s.get("robot"), "robot");
+    const std::string urdf = r.string("urdf", "default");
+    sc.urdf = urdf == "default" ? "" : urdf;
+    if (r.has("posture")) sc.posture = joint_map(r.get("posture"), "robot.posture");
+    if (r.has("position")) {
+      auto v = as_numbers(r.get("position"), "robot.position", 2);
+      sc.x = v[0];
+      sc.y = v[1];
+    }
+    sc.yaw = r.number("yaw", 0);
+    r.finish();
+  }
+  if (s.has("plant")) parse_plant(Section(s.get("plant"), "plant"), sc.plant);
+  if (s.has("controller")) {
+    Section c(s.get("controller"), "controller");
+    const std::string kind = c.string("kind", "posture_hold");
+    if (kind != "posture_hold") fail(c.get("kind"), "key 'controller.kind': only 'posture_hold' is available in sim/");
+    if (c.has("target")) sc.target_posture = joint_map(c.get("target"), "controller.target");
+    sc.posture_start = c.non_negative("start", sc.posture_start);
+    sc.posture_ramp = c.positive("ramp", sc.posture_ramp);
+    c.finish();
+  }
+  if (s.has("object")) parse_object(Section(s.get("object"), "object"), sc);
+  if (s.has("human")) parse_human(Section(s.get("human"), "human"), sc);
+  if (s.has("log")) {
+    Section l(s.get("log"), "log");
+    sc.log_every_ticks = l.integer("every_ticks", 1);
+    if (sc.log_every_ticks < 1) fail(l.get("every_ticks"), "key 'log.every_ticks': must be >= 1");
+    l.finish();
+  }
+  s.finish();
+}
+
+}  // namespace
+
+std::map<std::string, double> default_standing_posture() {
+  std::map<std::string, double> p;
+  for (const char* s : {"R_", "L_"}) {
+    const std::string side(s);
+    p[side + "HIP_P"] = -0.38;
+    p[side + "KNEE"] = 0.72;
+    p[side + "ANKLE_P"] = -0.34;
+    p[side + "ELBOW_P"] = -0.5;
+  }
+  p["R_SHOULDER_R"] = -0.15;
+  p["L_SHOULDER_R"] = 0.15;
+  return p;
+}
+
+bool parse_scenario(const std::string& text, const std::string& source, Scenario& out, std::string& error) {
+  out = Scenario{};
+  out.source = source;
+  auto slash = source.find_last_of('/');
+  out.name = source.substr(slash == std::string::npos ? 0 : slash + 1);
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (!root || root.IsNull()) throw ParseError{"empty scenario", 0};
+    parse_root(root, out);
+  } catch (const ParseError& e) {
+    error = source + ":" + std::to_string(e.line) + ": " + e.message;
+    return false;
+  } catch (const YAML::Exception& e) {
+    error = source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg;
+    return false;
+  }
+  return true;
+}
+
+bool load_scenario(const std::string& path, Scenario& out, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = path + ": cannot open scenario file";
+    return false;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path, out, error);
+}
+
+}  // namespace cocarry::sim

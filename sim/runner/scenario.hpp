@@ -1,0 +1,53 @@
+#pragma once
+// A SIL scenario, read from a YAML file in sim/scenarios/ (format: docs/sim.md).
+// Malformed files are rejected with a message naming the key and its line.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/human/human_partner.hpp"
+#include "sim/objects/carried_object.hpp"
+#include "sim/plant/plant.hpp"
+
+namespace cocarry::sim {
+
+enum class GraspType { kNone, kHands, kBody };
+
+struct Scenario {
+  std::string name;
+  std::string source;                 ///< file it was read from
+  double duration = 10.0;             ///< [s]
+  // robot
+  std::string urdf;                   ///< "" = JVRC-1
+  std::map<std::string, double> posture;  ///< initial joint angles [rad] over the default standing posture
+  double x = 0, y = 0, yaw = 0;       ///< initial placement [m], [rad]
+  PlantSettings plant;
+  // controller (posture hold on the SIL board until the firmware drives the robot)
+  std::map<std::string, double> target_posture;  ///< joint targets reached by a ramp
+  double posture_start = 0.5, posture_ramp = 2.0;  ///< [s]
+  // object
+  bool has_object = false;
+  ObjectSpec object;
+  GraspType grasp = GraspType::kNone;
+  std::vector<std::string> grasp_hands;  ///< "right", "left"
+  double grasp_time = 0.0;               ///< [s] the squeeze completes (object held still before)
+  double grasp_capture = 0.06;           ///< [m] a hand farther than this from its handle fails to grasp
+  bool object_pose_given = false;
+  Eigen::Vector3d object_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d object_rpy = Eigen::Vector3d::Zero();
+  // human partner
+  bool has_human = false;
+  HumanSettings human;
+  std::string human_handle = "human";
+  // logging
+  int log_every_ticks = 1;
+};
+
+/// The standing posture used when a scenario does not override it (knees bent, arms down).
+std::map<std::string, double> default_standing_posture();
+
+/// Parses a scenario. Returns false with "file:line: message" on any error.
+bool load_scenario(const std::string& path, Scenario& out, std::string& error);
+bool parse_scenario(const std::string& yaml_text, const std::string& source, Scenario& out, std::string& error);
+
+}  // namespace cocarry::sim

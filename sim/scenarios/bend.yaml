@@ -1,0 +1,18 @@
+# Bending: the posture controller lowers the pelvis and pitches the torso forward with the arms
+# reaching down (benchmark case "bending").
+name: bend
+duration: 10.0
+controller:
+  kind: posture_hold
+  start: 0.5
+  ramp: 3.0
+  target:
+    R_HIP_P: -0.8
+    L_HIP_P: -0.8
+    R_KNEE: 1.2
+    L_KNEE: 1.2
+    R_ANKLE_P: -0.55
+    L_ANKLE_P: -0.55
+    WAIST_P: 0.4
+    R_SHOULDER_P: -0.6
+    L_SHOULDER_P: -0.6

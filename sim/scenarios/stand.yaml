@@ -1,0 +1,10 @@
+# JVRC-1 stands still for 10 s under the posture-holding PD (validation: no fall, feet drift
+# < 1 mm, ankle F/T sum = robot weight within 1 %).
+name: stand
+duration: 10.0
+robot:
+  urdf: default
+  position: [0.0, 0.0]
+  yaw: 0.0
+plant:
+  solver_iterations: 50
