@@ -429,7 +429,7 @@ const typename Model<S, NB, NF>::TangentVector& nonlinear_effects(
   using TV = typename Model<S, NB, NF>::TangentVector;
   detail::kinematics_pass(m, d, q);
   const Eigen::Matrix<S, 3, 1> a0 = -(d.oR[0].transpose() * m.gravity);
-  detail::rnea_pass(m, d, v, static_cast<const TV*>(nullptr), a0, Eigen::Matrix<S, 3, 1>::Zero());
+  detail::rnea_pass(m, d, v, static_cast<const TV*>(nullptr), a0, Eigen::Matrix<S, 3, 1>(Eigen::Matrix<S, 3, 1>::Zero()));
   d.nle = d.tau;
   return d.nle;
 }
