@@ -1,0 +1,5 @@
+name: arm
+urdf: good.urdf
+joints: [shoulder, wrist]
+frames:
+  - {name: Tool, kind: hand, link: tool}
