@@ -66,12 +66,17 @@ struct WorkspaceView {
   S* x = nullptr;          ///< n, scaled iterate
   S* g = nullptr;          ///< n, scaled gradient
   S* mult = nullptr;       ///< n, multipliers of the active list (GI sign: H x + g = N u)
-  S* slack = nullptr;      ///< max_ineq, C~ x~ of the current iterate
+  S* slack = nullptr;      ///< m + n: C~ x~ of the current iterate, then x~
   S* d = nullptr;          ///< n
   S* z = nullptr;          ///< n
   S* r = nullptr;          ///< n
   S* t = nullptr;          ///< n, scratch
   S* rhs = nullptr;        ///< n, right-hand sides of the active list
+  S* lo = nullptr;         ///< m + n: scaled lower sides of the rows, then of the bounds
+  S* hi = nullptr;         ///< m + n: scaled upper sides
+  S* mlo = nullptr;        ///< m + n: 1 where the lower side exists and the entry is inactive, else 0
+  S* mhi = nullptr;        ///< m + n: same for the upper side
+  S* viol = nullptr;       ///< m + n: scratch of the violation search
   std::int32_t* active = nullptr;     ///< n, active list: constraint code (see dense_qp_core_impl.hpp)
   std::int32_t* guess = nullptr;      ///< n, warm-start active list
   std::uint8_t* row_state = nullptr;  ///< max_ineq: 0 inactive, kLower / kUpper active side

@@ -70,6 +70,10 @@ class GoldfarbIdnani {
   S value_of(std::int32_t c) const;  // n'x at the current iterate (scaled)
   void normal_dot_J(std::int32_t c, S* d) const;  // d = J' n
   void mark(std::int32_t c, std::uint8_t state_value);
+  void set_masks(int entry, std::uint8_t open_sides) {  // violation-search masks of one entry
+    w_.mlo[entry] = (open_sides & kLower) ? S(1) : S(0);
+    w_.mhi[entry] = (open_sides & kUpper) ? S(1) : S(0);
+  }
   // --- factorisation updates -------------------------------------------------------------
   bool add_direction(std::int32_t c, const S* d, const S* z_or_null);  // Householder + R column
   bool drop(int k);                                                    // remove active entry k
@@ -103,18 +107,11 @@ template <typename S>
 bool GoldfarbIdnani<S>::data_ok(bool check_matrices) const {
   const int n = n_;
   if (check_matrices) {
-    for (int j = 0; j < n; ++j)
-      for (int i = j; i < n; ++i)
-        if (!T::is_usable(p_.H[j * n + i])) return false;
-    for (int k = 0; k < p_.neq * n; ++k)
-      if (!T::is_usable(p_.A[k])) return false;
-    for (int k = 0; k < p_.m * n; ++k)
-      if (!T::is_usable(p_.C[k])) return false;
+    if (!kernels::all_usable(p_.H, n * n)) return false;
+    if (!kernels::all_usable(p_.A, p_.neq * n)) return false;
+    if (!kernels::all_usable(p_.C, p_.m * n)) return false;
   }
-  for (int i = 0; i < n; ++i)
-    if (!T::is_usable(p_.g[i])) return false;
-  for (int i = 0; i < p_.neq; ++i)
-    if (!T::is_usable(p_.b[i])) return false;
+  if (!kernels::all_usable(p_.g, n) || !kernels::all_usable(p_.b, p_.neq)) return false;
   for (int i = 0; i < p_.m; ++i) {
     const std::uint8_t f = p_.row_flags[i];
     if (f > kBoth) return false;
@@ -149,34 +146,30 @@ QpStatus GoldfarbIdnani<S>::factorise() {
     for (int i = j; i < n; ++i) Hs[j * n + i] = D[i] * p_.H[j * n + i] * D[j];
     Hs[j * n + j] = D[j] * (p_.H[j * n + j] + rho) * D[j];
   }
-  // Column-oriented (left-looking) Cholesky on the lower triangle.
+  // Left-looking Cholesky, one GEMV per column: L(j:n, j) = Hs(j:n, j) - L(j:n, 0:j) L(j, 0:j)'.
   S* L = w_.L;
+  S* row = w_.t;
   for (int j = 0; j < n; ++j) {
     S* Lj = L + j * n;
-    for (int i = j; i < n; ++i) Lj[i] = Hs[j * n + i];
-    for (int k = 0; k < j; ++k) {
-      const S ljk = L[k * n + j];
-      if (ljk != S(0)) kernels::axpy(-ljk, L + k * n + j, Lj + j, n - j);
-    }
+    kernels::copy(Hs + j * n + j, Lj + j, n - j);
+    for (int k = 0; k < j; ++k) row[k] = L[k * n + j];
+    kernels::mat_vec_sub_ld(L + j, n, n - j, j, row, Lj + j);
     const S pivot = Lj[j];
     if (!(pivot > tol_pd_ * Hs[j * n + j]) || !(pivot > tiny_)) return QpStatus::kNotPositiveDefinite;
     const S ljj = T::sqrt(pivot);
-    const S inv = S(1) / ljj;
     Lj[j] = ljj;
-    for (int i = j + 1; i < n; ++i) Lj[i] *= inv;
+    if (j + 1 < n) kernels::scale_copy(S(1) / ljj, Lj + j + 1, Lj + j + 1, n - j - 1);
   }
-  // J0 = L^-T: row k of J0 is column k of L^-1 (forward substitution of e_k).
+  // J0 = L^-T (upper triangular), column by column: L' J0 = I gives
+  // J0(0:i, i) = -J0(0:i, 0:i) L(i, 0:i)' / L_ii and J0(i, i) = 1 / L_ii.
   S* J0 = w_.J0;
-  S* x = w_.t;
   kernels::fill(S(0), J0, n * n);
-  for (int k = 0; k < n; ++k) {
-    kernels::fill(S(0), x, n);
-    x[k] = S(1);
-    for (int j = k; j < n; ++j) {
-      x[j] /= L[j * n + j];  // L_jj > 0 checked above
-      if (j + 1 < n) kernels::axpy(-x[j], L + j * n + j + 1, x + j + 1, n - j - 1);
-    }
-    for (int i = k; i < n; ++i) J0[i * n + k] = x[i];
+  for (int i = 0; i < n; ++i) {
+    const S inv = S(1) / L[i * n + i];  // L_ii > 0 checked above
+    S* col = J0 + i * n;
+    for (int k = 0; k < i; ++k) row[k] = L[k * n + i] * inv;
+    kernels::mat_vec_sub_ld(J0, n, i, i, row, col);
+    col[i] = inv;
   }
   return QpStatus::kOptimal;
 }
@@ -189,25 +182,24 @@ void GoldfarbIdnani<S>::scale_rows() {
   const S* D = w_.col_scale;
   auto scale = [&](const S* src, S* dst, S* row_scale, int rows) {
     for (int i = 0; i < rows; ++i) {
-      const S* a = src + i * n;
       S* as = dst + i * n;
-      S mx = S(0);
-      for (int j = 0; j < n; ++j) {
-        as[j] = a[j] * D[j];
-        mx = max_s(mx, abs_s(as[j]));
-      }
+      kernels::mul_elementwise(src + i * n, D, as, n);
       S rs = S(1);
-      if (mx > tiny_) {
-        // Norm of the row divided by its largest entry first: no overflow in the squares.
-        const S inv_mx = S(1) / mx;
-        S sq = S(0);
-        for (int j = 0; j < n; ++j) {
-          const S v = as[j] * inv_mx;
-          sq += v * v;
+      if (set_.equilibrate) {
+        S sq = kernels::dot(as, as, n);
+        if (!T::kVectorise || !T::is_usable(sq)) {
+          // Squares out of range (or a scalar without headroom): divide by the largest entry first.
+          const S inv_mx = S(1) / kernels::max_abs(as, n);
+          kernels::scale_copy(inv_mx, as, as, n);
+          rs = inv_mx;
+          sq = kernels::dot(as, as, n);
         }
-        rs = set_.equilibrate ? inv_mx / T::sqrt(sq) : S(1);
+        if (sq > tiny_) {
+          const S inv_nrm = S(1) / T::sqrt(sq);
+          kernels::scale_copy(inv_nrm, as, as, n);
+          rs *= inv_nrm;
+        }
       }
-      for (int j = 0; j < n; ++j) as[j] *= rs;
       row_scale[i] = rs;
     }
   };
@@ -241,8 +233,9 @@ void GoldfarbIdnani<S>::normal_dot_J(std::int32_t c, S* d) const {
     for (int j = 0; j < n; ++j) d[j] = sg * w_.J[j * n + i];
     return;
   }
-  const S* a = row_ptr(c);
-  for (int j = 0; j < n; ++j) d[j] = sg * kernels::dot(w_.J + j * n, a, n);
+  kernels::mat_t_vec(w_.J, n, n, row_ptr(c), d);
+  if (sg < S(0))
+    for (int j = 0; j < n; ++j) d[j] = -d[j];
 }
 
 template <typename S>
@@ -259,8 +252,15 @@ bool GoldfarbIdnani<S>::sides_exist(std::int32_t c) const {
 
 template <typename S>
 void GoldfarbIdnani<S>::mark(std::int32_t c, std::uint8_t v) {
-  if (code::kind(c) == code::kRow) w_.row_state[code::index(c)] = v;
-  if (code::kind(c) == code::kBound) w_.bound_state[code::index(c)] = v;
+  const int i = code::index(c);
+  if (code::kind(c) == code::kRow) {
+    w_.row_state[i] = v;
+    set_masks(i, v != 0 ? std::uint8_t{kFree} : p_.row_flags[i]);
+  }
+  if (code::kind(c) == code::kBound) {
+    w_.bound_state[i] = v;
+    set_masks(p_.m + i, v != 0 ? std::uint8_t{kFree} : p_.bound_flags[i]);
+  }
 }
 
 // Append constraint c whose d = J'n is known. z_or_null = J2 d2 when the caller has it.
@@ -282,15 +282,15 @@ bool GoldfarbIdnani<S>::add_direction(std::int32_t c, const S* d, const S* z_or_
   if (z_or_null != nullptr) {
     kernels::copy(z_or_null, wv, n);
   } else {
-    kernels::fill(S(0), wv, n);
-    for (int j = q; j < n; ++j)
-      if (d[j] != S(0)) kernels::axpy(d[j], J + j * n, wv, n);
+    kernels::mat_vec(J + q * n, n, n - q, d + q, wv);
   }
   kernels::axpy(sigma * nrm, J + q * n, wv, n);
-  // J2 <- J2 - beta w v'.
-  kernels::axpy(-beta * (d0 + sigma * nrm), wv, J + q * n, n);
-  for (int j = q + 1; j < n; ++j)
-    if (d[j] != S(0)) kernels::axpy(-beta * d[j], wv, J + j * n, n);
+  // J2 <- J2 - (beta w) v', v = d2 + sigma |d2| e1.
+  kernels::scale_copy(beta, wv, wv, n);
+  S* v = w_.rhs;  // scratch, rhs is rebuilt by every sub-problem solve
+  kernels::copy(d + q, v, n - q);
+  v[0] += sigma * nrm;
+  kernels::rank1_sub(J + q * n, n, n - q, wv, v);
   // New column of R: [d1; -sigma |d2|].
   S* Rq = w_.R + q * n;
   for (int i = 0; i < q; ++i) Rq[i] = d[i];
@@ -352,14 +352,15 @@ bool GoldfarbIdnani<S>::add_without_step(std::int32_t c) {
 
 template <typename S>
 bool GoldfarbIdnani<S>::back_substitute(const S* rhs, S* out) const {
+  // Column-oriented: contiguous columns of R.
   const int n = n_;
   const S* R = w_.R;
-  for (int i = st_.q - 1; i >= 0; --i) {
-    S acc = rhs[i];
-    for (int j = i + 1; j < st_.q; ++j) acc -= R[j * n + i] * out[j];
-    const S rii = R[i * n + i];
-    if (!(abs_s(rii) > tiny_)) return false;
-    out[i] = acc / rii;
+  kernels::copy(rhs, out, st_.q);
+  for (int j = st_.q - 1; j >= 0; --j) {
+    const S rjj = R[j * n + j];
+    if (!(abs_s(rjj) > tiny_)) return false;
+    out[j] /= rjj;
+    if (j > 0) kernels::axpy(-out[j], R + j * n, out, j);
   }
   return true;
 }
@@ -386,57 +387,33 @@ bool GoldfarbIdnani<S>::solve_active_subproblem() {
   S* w1 = w_.r;   // R^-T b_A
   S* rhs = w_.rhs;
   for (int k = 0; k < q; ++k) rhs[k] = rhs_of(w_.active[k]);
-  for (int j = 0; j < n; ++j) y[j] = kernels::dot(w_.J + j * n, w_.g, n);
+  kernels::mat_t_vec(w_.J, n, n, w_.g, y);
   if (!forward_substitute(rhs, w1)) return false;
   S* x = w_.x;
-  kernels::fill(S(0), x, n);
-  for (int k = 0; k < q; ++k) kernels::axpy(w1[k], w_.J + k * n, x, n);
-  for (int j = q; j < n; ++j) kernels::axpy(-y[j], w_.J + j * n, x, n);
+  S* coef = w_.t;  // [w1; -y2]
+  for (int k = 0; k < q; ++k) coef[k] = w1[k];
+  for (int j = q; j < n; ++j) coef[j] = -y[j];
+  kernels::mat_vec(w_.J, n, n, coef, x);
   for (int k = 0; k < q; ++k) w1[k] += y[k];
-  S* t = w_.t;
-  kernels::copy(w1, t, q);
-  return back_substitute(t, w_.mult);
+  return back_substitute(w1, w_.mult);
 }
 
 template <typename S>
 void GoldfarbIdnani<S>::compute_slacks() {
-  for (int i = 0; i < p_.m; ++i)
-    w_.slack[i] = p_.row_flags[i] != kFree ? kernels::dot(w_.Cs + i * n_, w_.x, n_) : S(0);
+  kernels::mat_t_vec(w_.Cs, n_, p_.m, w_.x, w_.slack);
+  kernels::copy(w_.x, w_.slack + p_.m, n_);
 }
 
 // Most violated inactive side (largest b - n'x above the tolerance), -1 when none.
 template <typename S>
 std::int32_t GoldfarbIdnani<S>::most_violated(S* violation) const {
-  std::int32_t best = -1;
-  S worst = tol_primal_;
-  for (int i = 0; i < p_.m; ++i) {
-    const std::uint8_t f = p_.row_flags[i];
-    if (f == kFree || w_.row_state[i] != 0) continue;
-    const S s = w_.slack[i];
-    if (f & kLower) {
-      const S v = p_.l[i] * w_.row_scale[i] - s;
-      if (v > worst) { worst = v; best = code::make(code::kRow, i, 0); }
-    }
-    if (f & kUpper) {
-      const S v = s - p_.u[i] * w_.row_scale[i];
-      if (v > worst) { worst = v; best = code::make(code::kRow, i, 1); }
-    }
-  }
-  for (int i = 0; i < n_; ++i) {
-    const std::uint8_t f = p_.bound_flags[i];
-    if (f == kFree || w_.bound_state[i] != 0) continue;
-    const S xi = w_.x[i];
-    if (f & kLower) {
-      const S v = p_.xl[i] / w_.col_scale[i] - xi;
-      if (v > worst) { worst = v; best = code::make(code::kBound, i, 0); }
-    }
-    if (f & kUpper) {
-      const S v = xi - p_.xu[i] / w_.col_scale[i];
-      if (v > worst) { worst = v; best = code::make(code::kBound, i, 1); }
-    }
-  }
-  *violation = worst;
-  return best;
+  // Rows and bounds in one pass: entries [0, m) are rows (slack = C~ x~), [m, m + n) bounds
+  // (slack = x~, copied in by compute_slacks).
+  int side = 0;
+  const int i = kernels::most_violated(w_.lo, w_.hi, w_.mlo, w_.mhi, w_.slack, w_.viol, p_.m + n_, tol_primal_,
+                                       &side, violation);
+  if (i < 0) return -1;
+  return i < p_.m ? code::make(code::kRow, i, side) : code::make(code::kBound, i - p_.m, side);
 }
 
 template <typename S>
@@ -461,11 +438,7 @@ QpStatus GoldfarbIdnani<S>::iterate(Info& info) {
       S d2sq = S(0);
       for (int j = q; j < n; ++j) d2sq += d[j] * d[j];
       const bool primal = q < n && d2sq > tol_dep_ * nsq;
-      if (primal) {
-        kernels::fill(S(0), z, n);
-        for (int j = q; j < n; ++j)
-          if (d[j] != S(0)) kernels::axpy(d[j], w_.J + j * n, z, n);
-      }
+      if (primal) kernels::mat_vec(w_.J + q * n, n, n - q, d + q, z);
       // Dual step length: the first active inequality multiplier to reach zero.
       int block = -1;
       S t1 = S(0);
@@ -601,7 +574,16 @@ QpStatus GoldfarbIdnani<S>::run(std::uint8_t change, SolutionView<S>& out, Info&
   } else {
     info.factorisation_reused = true;
   }
-  for (int i = 0; i < n; ++i) w_.g[i] = w_.col_scale[i] * p_.g[i];
+  kernels::mul_elementwise(p_.g, w_.col_scale, w_.g, n);
+  // Scaled sides for the violation search (absent sides are never read: flags decide).
+  for (int i = 0; i < p_.m; ++i) {
+    w_.lo[i] = p_.l[i] * w_.row_scale[i];
+    w_.hi[i] = p_.u[i] * w_.row_scale[i];
+  }
+  for (int i = 0; i < n; ++i) {
+    w_.lo[p_.m + i] = p_.xl[i] / w_.col_scale[i];
+    w_.hi[p_.m + i] = p_.xu[i] / w_.col_scale[i];
+  }
 
   // Starting active set.
   const bool reuse_final = set_.warm_start && st_.final_valid;
@@ -624,6 +606,8 @@ QpStatus GoldfarbIdnani<S>::run(std::uint8_t change, SolutionView<S>& out, Info&
         if (code::kind(c) != code::kEq && sides_exist(c)) add_without_step(c);
       }
   }
+  for (int i = 0; i < p_.m; ++i) set_masks(i, w_.row_state[i] != 0 ? std::uint8_t{kFree} : p_.row_flags[i]);
+  for (int i = 0; i < n; ++i) set_masks(p_.m + i, w_.bound_state[i] != 0 ? std::uint8_t{kFree} : p_.bound_flags[i]);
   if (!solve_active_subproblem()) return info.status = QpStatus::kNumericalFailure;
   // Equalities left out as dependent must hold already (they are combinations of the others).
   if (st_.q_eq < p_.neq) {
@@ -656,7 +640,7 @@ QpStatus GoldfarbIdnani<S>::run(std::uint8_t change, SolutionView<S>& out, Info&
   write_solution(out, info);
   st_.final_valid = true;
   st_.guess_count = st_.q;
-  kernels::copy(w_.active, w_.guess, st_.q);
+  for (int k = 0; k < st_.q; ++k) w_.guess[k] = w_.active[k];
   return info.status = QpStatus::kOptimal;
 }
 

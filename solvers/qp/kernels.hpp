@@ -1,23 +1,70 @@
 #pragma once
-// Vector kernels of the QP solver over raw arrays. float/double go through Eigen's packet
-// code (Map expressions: no products, so no temporaries and no heap); any other scalar
-// (fixed point) takes the plain loops.
-#include <Eigen/Core>
+// Vector kernels of the QP solver over raw arrays. float/double use GCC/Clang vector
+// extensions at the target's native width (AVX-512, AVX, SSE2/NEON), written so that short
+// rows (n = 40..100) pay no per-call set-up; targets without a vector unit (Cortex-R5) and
+// other scalars (fixed point) take plain loops. Nothing here allocates or calls into Eigen.
+#include <cstring>
 
 #include "solvers/qp/scalar_traits.hpp"
 
 namespace cocarry::qp::kernels {
 
+// Native vector width of the build target (bytes); 0 = no SIMD unit for this code (plain loops).
+#if defined(__AVX512F__)
+constexpr int kSimdBytes = 64;
+#elif defined(__AVX__)
+constexpr int kSimdBytes = 32;
+#elif defined(__SSE2__) || defined(__ARM_NEON) || defined(__aarch64__)
+constexpr int kSimdBytes = 16;
+#else
+constexpr int kSimdBytes = 0;
+#endif
+#define COCARRY_QP_INLINE inline __attribute__((always_inline))
+
 template <typename S>
-using VecMap = Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>>;
+struct Simd {
+  static constexpr int kBytes = kSimdBytes > 0 ? kSimdBytes : 16;
+  static constexpr int kWidth = kBytes / static_cast<int>(sizeof(S));
+  typedef S V __attribute__((vector_size(kBytes)));
+  static COCARRY_QP_INLINE V load(const S* p) {
+    V v;
+    std::memcpy(&v, p, sizeof(V));
+    return v;
+  }
+  static COCARRY_QP_INLINE void store(S* p, const V& v) { std::memcpy(p, &v, sizeof(V)); }
+  static COCARRY_QP_INLINE V splat(S a) {
+    V v;
+    for (int i = 0; i < kWidth; ++i) v[i] = a;
+    return v;
+  }
+  static COCARRY_QP_INLINE S sum(const V& v) {
+    S acc = v[0];
+    for (int i = 1; i < kWidth; ++i) acc += v[i];
+    return acc;
+  }
+};
+
+/// The SIMD paths are taken for float/double when the target has a vector unit.
 template <typename S>
-using ConstVecMap = Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>;
+constexpr bool use_simd() {
+  return ScalarTraits<S>::kVectorise && kSimdBytes > 0;
+}
 
 /// a'b over n entries.
 template <typename S>
 inline S dot(const S* a, const S* b, int n) {
-  if constexpr (ScalarTraits<S>::kVectorise) {
-    return ConstVecMap<S>(a, n).dot(ConstVecMap<S>(b, n));
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    constexpr int k = W::kWidth;
+    int i = 0;
+    S acc = S(0);
+    if (n >= k) {
+      typename W::V va = W::load(a) * W::load(b);
+      for (i = k; i + k <= n; i += k) va += W::load(a + i) * W::load(b + i);
+      acc = W::sum(va);
+    }
+    for (; i < n; ++i) acc += a[i] * b[i];
+    return acc;
   } else {
     S acc = S(0);
     for (int i = 0; i < n; ++i) acc += a[i] * b[i];
@@ -28,31 +75,243 @@ inline S dot(const S* a, const S* b, int n) {
 /// y += alpha x.
 template <typename S>
 inline void axpy(S alpha, const S* x, S* y, int n) {
-  if constexpr (ScalarTraits<S>::kVectorise) {
-    VecMap<S>(y, n) += alpha * ConstVecMap<S>(x, n);
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    constexpr int k = W::kWidth;
+    const typename W::V va = W::splat(alpha);
+    int i = 0;
+    for (; i + k <= n; i += k) W::store(y + i, W::load(y + i) + va * W::load(x + i));
+    for (; i < n; ++i) y[i] += alpha * x[i];
   } else {
     for (int i = 0; i < n; ++i) y[i] += alpha * x[i];
   }
 }
 
-/// y = alpha x.
+/// y = alpha x (y may alias x).
 template <typename S>
 inline void scale_copy(S alpha, const S* x, S* y, int n) {
-  if constexpr (ScalarTraits<S>::kVectorise) {
-    VecMap<S>(y, n) = alpha * ConstVecMap<S>(x, n);
-  } else {
-    for (int i = 0; i < n; ++i) y[i] = alpha * x[i];
+  int i = 0;
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    const typename W::V va = W::splat(alpha);
+    for (; i + W::kWidth <= n; i += W::kWidth) W::store(y + i, va * W::load(x + i));
   }
+  for (; i < n; ++i) y[i] = alpha * x[i];
 }
 
 template <typename S>
 inline void copy(const S* x, S* y, int n) {
-  for (int i = 0; i < n; ++i) y[i] = x[i];
+  if constexpr (ScalarTraits<S>::kVectorise) {
+    if (n > 0) std::memcpy(y, x, sizeof(S) * static_cast<unsigned>(n));
+  } else {
+    for (int i = 0; i < n; ++i) y[i] = x[i];
+  }
 }
 
 template <typename S>
 inline void fill(S v, S* y, int n) {
-  for (int i = 0; i < n; ++i) y[i] = v;
+  int i = 0;
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    const typename W::V vv = W::splat(v);
+    for (; i + W::kWidth <= n; i += W::kWidth) W::store(y + i, vv);
+  }
+  for (; i < n; ++i) y[i] = v;
+}
+
+/// y = x .* s (element-wise).
+template <typename S>
+inline void mul_elementwise(const S* x, const S* s, S* y, int n) {
+  int i = 0;
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    for (; i + W::kWidth <= n; i += W::kWidth) W::store(y + i, W::load(x + i) * W::load(s + i));
+  }
+  for (; i < n; ++i) y[i] = x[i] * s[i];
+}
+
+/// max |x_i| (0 for n = 0).
+template <typename S>
+inline S max_abs(const S* x, int n) {
+  S m = S(0);
+  for (int i = 0; i < n; ++i) {
+    const S a = x[i] < S(0) ? -x[i] : x[i];
+    if (a > m) m = a;
+  }
+  return m;
+}
+
+/// True when every entry is finite and within the scalar's input range.
+template <typename S>
+inline bool all_usable(const S* x, int n) {
+  if constexpr (ScalarTraits<S>::kVectorise) {
+    // A NaN or an infinity propagates into the sum of magnitudes; the sum also bounds each entry.
+    S acc = S(0);
+    int i = 0;
+    if constexpr (use_simd<S>()) {
+      using W = Simd<S>;
+      const typename W::V zero = W::splat(S(0));
+      typename W::V va = zero;
+      for (; i + W::kWidth <= n; i += W::kWidth) {
+        const typename W::V v = W::load(x + i);
+        va += v < zero ? -v : v;
+      }
+      acc = W::sum(va);
+    }
+    for (; i < n; ++i) acc += (x[i] < S(0) ? -x[i] : x[i]);
+    return ScalarTraits<S>::is_usable(acc);
+  } else {
+    for (int i = 0; i < n; ++i)
+      if (!ScalarTraits<S>::is_usable(x[i])) return false;
+    return true;
+  }
+}
+
+// Matrix kernels take a column-major block (rows x cols) with leading dimension ld.
+
+/// y = M' x  (y has cols entries): one dot per column, four columns share each load of x.
+template <typename S>
+inline void mat_t_vec_ld(const S* M, int ld, int rows, int cols, const S* x, S* y) {
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    constexpr int k = W::kWidth;
+    int j = 0;
+    for (; j + 4 <= cols; j += 4) {
+      const S* c0 = M + j * ld;
+      const S* c1 = c0 + ld;
+      const S* c2 = c1 + ld;
+      const S* c3 = c2 + ld;
+      S t0 = S(0), t1 = S(0), t2 = S(0), t3 = S(0);
+      int i = 0;
+      if (rows >= k) {
+        const typename W::V x0 = W::load(x);
+        typename W::V a0 = W::load(c0) * x0, a1 = W::load(c1) * x0, a2 = W::load(c2) * x0, a3 = W::load(c3) * x0;
+        for (i = k; i + k <= rows; i += k) {
+          const typename W::V xi = W::load(x + i);
+          a0 += W::load(c0 + i) * xi;
+          a1 += W::load(c1 + i) * xi;
+          a2 += W::load(c2 + i) * xi;
+          a3 += W::load(c3 + i) * xi;
+        }
+        t0 = W::sum(a0); t1 = W::sum(a1); t2 = W::sum(a2); t3 = W::sum(a3);
+      }
+      for (; i < rows; ++i) {
+        t0 += c0[i] * x[i]; t1 += c1[i] * x[i]; t2 += c2[i] * x[i]; t3 += c3[i] * x[i];
+      }
+      y[j] = t0; y[j + 1] = t1; y[j + 2] = t2; y[j + 3] = t3;
+    }
+    for (; j < cols; ++j) y[j] = dot(M + j * ld, x, rows);
+  } else {
+    for (int j = 0; j < cols; ++j) y[j] = dot(M + j * ld, x, rows);
+  }
+}
+
+/// y -= M x  (y has rows entries): four columns per pass over y.
+template <typename S>
+inline void mat_vec_sub_ld(const S* M, int ld, int rows, int cols, const S* x, S* y) {
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    constexpr int k = W::kWidth;
+    int j = 0;
+    for (; j + 4 <= cols; j += 4) {
+      const S* c0 = M + j * ld;
+      const S* c1 = c0 + ld;
+      const S* c2 = c1 + ld;
+      const S* c3 = c2 + ld;
+      const S s0 = x[j], s1 = x[j + 1], s2 = x[j + 2], s3 = x[j + 3];
+      const typename W::V v0 = W::splat(s0), v1 = W::splat(s1), v2 = W::splat(s2), v3 = W::splat(s3);
+      int i = 0;
+      for (; i + k <= rows; i += k)
+        W::store(y + i, W::load(y + i) - (v0 * W::load(c0 + i) + v1 * W::load(c1 + i)) -
+                            (v2 * W::load(c2 + i) + v3 * W::load(c3 + i)));
+      for (; i < rows; ++i) y[i] -= (s0 * c0[i] + s1 * c1[i]) + (s2 * c2[i] + s3 * c3[i]);
+    }
+    for (; j < cols; ++j) axpy(-x[j], M + j * ld, y, rows);
+  } else {
+    for (int j = 0; j < cols; ++j) axpy(-x[j], M + j * ld, y, rows);
+  }
+}
+
+/// y = M' x for a block with leading dimension = rows.
+template <typename S>
+inline void mat_t_vec(const S* M, int rows, int cols, const S* x, S* y) {
+  mat_t_vec_ld(M, rows, rows, cols, x, y);
+}
+
+/// y = M x for a block with leading dimension = rows.
+template <typename S>
+inline void mat_vec(const S* M, int rows, int cols, const S* x, S* y) {
+  fill(S(0), y, rows);
+  if (cols == 0) return;
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    constexpr int k = W::kWidth;
+    int j = 0;
+    for (; j + 4 <= cols; j += 4) {
+      const S* c0 = M + j * rows;
+      const S* c1 = c0 + rows;
+      const S* c2 = c1 + rows;
+      const S* c3 = c2 + rows;
+      const S s0 = x[j], s1 = x[j + 1], s2 = x[j + 2], s3 = x[j + 3];
+      const typename W::V v0 = W::splat(s0), v1 = W::splat(s1), v2 = W::splat(s2), v3 = W::splat(s3);
+      int i = 0;
+      for (; i + k <= rows; i += k)
+        W::store(y + i, W::load(y + i) + (v0 * W::load(c0 + i) + v1 * W::load(c1 + i)) +
+                            (v2 * W::load(c2 + i) + v3 * W::load(c3 + i)));
+      for (; i < rows; ++i) y[i] += (s0 * c0[i] + s1 * c1[i]) + (s2 * c2[i] + s3 * c3[i]);
+    }
+    for (; j < cols; ++j) axpy(x[j], M + j * rows, y, rows);
+  } else {
+    for (int j = 0; j < cols; ++j) axpy(x[j], M + j * rows, y, rows);
+  }
+}
+
+/// M -= w v'  (M rows x cols with leading dimension = rows).
+template <typename S>
+inline void rank1_sub(S* M, int rows, int cols, const S* w, const S* v) {
+  for (int j = 0; j < cols; ++j) axpy(-v[j], w, M + j * rows, rows);
+}
+
+/// Most violated side among `count` candidates: v_i = max(mlo_i (lo_i - s_i), mhi_i (s_i - hi_i))
+/// with masks mlo, mhi in {0, 1} (an absent or active side has mask 0, so no infinite bound is
+/// ever needed). Returns the first index of the largest v_i if it exceeds `threshold`, else -1;
+/// *side = 0 when the lower side is the violated one. `v` is scratch of `count` entries.
+template <typename S>
+inline int most_violated(const S* lo, const S* hi, const S* mlo, const S* mhi, const S* s, S* v, int count,
+                         S threshold, int* side, S* worst) {
+  if (count == 0) return -1;
+  int i = 0;
+  S top = threshold;
+  if constexpr (use_simd<S>()) {
+    // Pass 1 (vectorised): v = max of both sides and its largest value; pass 2: its index.
+    using W = Simd<S>;
+    typename W::V vmax = W::splat(threshold);
+    for (; i + W::kWidth <= count; i += W::kWidth) {
+      const typename W::V si = W::load(s + i);
+      const typename W::V vl = W::load(mlo + i) * (W::load(lo + i) - si);
+      const typename W::V vu = W::load(mhi + i) * (si - W::load(hi + i));
+      const typename W::V vi = vl > vu ? vl : vu;
+      W::store(v + i, vi);
+      vmax = vi > vmax ? vi : vmax;
+    }
+    for (int k = 0; k < W::kWidth; ++k)
+      if (vmax[k] > top) top = vmax[k];
+  }
+  int best = -1;
+  if (top > threshold) {
+    for (int k = 0; k < i; ++k)
+      if (v[k] == top) { best = k; break; }
+  }
+  for (; i < count; ++i) {
+    const S vl = mlo[i] * (lo[i] - s[i]);
+    const S vu = mhi[i] * (s[i] - hi[i]);
+    const S vi = vl > vu ? vl : vu;
+    if (vi > top) { top = vi; best = i; }
+  }
+  if (best < 0) return -1;
+  *side = mlo[best] * (lo[best] - s[best]) >= mhi[best] * (s[best] - hi[best]) ? 0 : 1;
+  *worst = top;
+  return best;
 }
 
 /// Plane rotation of two vectors: (a, b) <- (c a + s b, -s a + c b).
