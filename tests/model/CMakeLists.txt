@@ -12,3 +12,14 @@ if(TARGET cocarry_urdf)
   target_compile_definitions(test_model_frontend PRIVATE
     COCARRY_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots")
 endif()
+
+# Independent oracle: Bullet's btMultiBody in double precision (FACTS.md).
+if(TARGET cocarry_urdf)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(BULLET64 IMPORTED_TARGET bullet-float64)
+  if(BULLET64_FOUND)
+    cocarry_add_test(test_model_bullet_oracle SOURCES test_model_bullet_oracle.cpp
+      DEPS cocarry_urdf cocarry_model PkgConfig::BULLET64 LABELS host)
+    target_compile_definitions(test_model_bullet_oracle PRIVATE COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots")
+  endif()
+endif()
