@@ -2,6 +2,7 @@
 // SIL/JVRC-1: 44 command frames out, 44 status + 4 F/T + 1 IMU frames in per cycle.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <memory>
 
 #include "boards/hrp4/bus/crc32c.hpp"
@@ -28,8 +29,12 @@ struct Setup {
       c.joints[i].mode = hal::ControlMode::kPosition;
       c.joints[i].servo_on = true;
       c.joints[i].kp = 500.0;
-      c.joints[i].q_ref = 0.01 * i;
     }
+    for (const hrp4::JointSpec& j : kJvrcJointTable) {
+      if (j.model_index != hrp4::kHeldByBoard) c.joints[j.model_index].q_ref = 0.5 * (j.lower + j.upper);
+    }
+    if (board.write(c) != Status::kOk) std::abort();  // the benchmark must time the accepting path
+    link.to_plant().clear();
     sensors.accel[2] = 9.81;
   }
 };
@@ -49,7 +54,7 @@ void BM_ControllerRead(benchmark::State& st) {
     st.PauseTiming();
     x->plant.send_sensors(x->sensors);  // fill the queue with one cycle of sensor frames
     st.ResumeTiming();
-    benchmark::DoNotOptimize(x->board.read(x->s));
+    if (x->board.read(x->s) != Status::kOk) st.SkipWithError("read not ok");
   }
 }
 BENCHMARK(BM_ControllerRead);

@@ -1,10 +1,13 @@
 // libFuzzer target for every decoder and for the board's frame intake (clang -fsanitize=fuzzer).
-// The first input byte picks the target; the rest is the frame. Crashes, sanitizer reports and
+// The first input byte picks the target (bits 0-2) and whether the frame's CRC is recomputed
+// before decoding (bit 3: lets the fuzzer reach the checks behind the CRC); the rest is the frame. Crashes, sanitizer reports and
 // violated properties (an accepted frame that does not re-encode to itself) abort.
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 
+#include "boards/hrp4/bus/byte_order.hpp"
+#include "boards/hrp4/bus/crc32c.hpp"
 #include "boards/hrp4/bus/frames.hpp"
 #include "boards/sil/lockstep_link.hpp"
 #include "boards/sil/sil_board.hpp"
@@ -29,9 +32,12 @@ hal::SensorFrame g_frame;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  const std::uint8_t* frame = data + 1;
-  const std::size_t n = size - 1;
-  switch (data[0] % 5) {
+  std::uint8_t buf[256];
+  const std::size_t n = size - 1 < sizeof buf ? size - 1 : sizeof buf;
+  std::memcpy(buf, data + 1, n);
+  if ((data[0] & 0x08u) != 0u && n >= 4) hrp4::store_u32(buf + n - 4, hrp4::crc32c(buf, n - 4));
+  const std::uint8_t* frame = buf;
+  switch ((data[0] & 0x07u) % 5) {
     case 0: decode_and_check<hrp4::JointCommandMsg>(frame, n); break;
     case 1: decode_and_check<hrp4::JointStatusMsg>(frame, n); break;
     case 2: decode_and_check<hrp4::ForceTorqueMsg>(frame, n); break;
