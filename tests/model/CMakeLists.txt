@@ -23,3 +23,8 @@ if(TARGET cocarry_urdf)
     target_compile_definitions(test_model_bullet_oracle PRIVATE COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots")
   endif()
 endif()
+
+# Zero heap after Data construction (counting interposer + Eigen's check), firmware robot.
+if(TARGET cocarry_alloc_guard)
+  cocarry_add_test(test_model_no_alloc SOURCES test_model_no_alloc.cpp DEPS cocarry_model cocarry_alloc_guard)
+endif()
