@@ -111,8 +111,11 @@ Schedule<S> build_schedule(const Settings<S>& st, const GaitTiming& g, std::int6
   for (int k = 0; k < kHorizon; ++k) {
     const std::int64_t t = now_us + (k + 1) * kSamplePeriodUs;
     SampleFrame<S>& s = sc.sample[k];
+    // A sample on a phase boundary takes the tighter support of both sides: at a lift-off the
+    // ZMP must already be in the stance foot (the single support starts right after it).
     const PhaseAt p = phase_at(g, t);
-    if (p.kind == PhaseKind::kStand) {
+    const PhaseAt p_next = phase_at(g, t + 1);
+    if (p.kind == PhaseKind::kStand && p_next.kind == PhaseKind::kStand) {
       s.footstep = -1;
       s.yaw = stand_yaw;
       s.lo = stand_lo;

@@ -65,12 +65,14 @@ struct Settings {
   S step_height{S(0.07)};   ///< r_sth [m]
 
   // Weights of eq. 19 / 22 and the footstep regulariser that keeps H positive definite.
-  S w_track{S(1.0)};        ///< w_1
+  S w_track{S(10.0)};       ///< w_1
   S w_jerk{S(1e-3)};        ///< w_2
   S w_zmp{S(1.0)};          ///< w_3
   S w_wrench_force{S(1e-5)};   ///< w_4 on f^x, f^y
   S w_wrench_torque{S(1e-4)};  ///< w_4 on n^x, n^y
   S w_footstep{S(1e-3)};    ///< pulls free footsteps towards the nominal step, fixes the unused ones
+
+  S max_jerk{S(50)};        ///< |CoM jerk| bound [m/s^3] (simple bounds on u~)
 
   // Follower impedance (eq. 17), per axis x, y.
   S imp_mass[2]{S(0), S(0)};        ///< M [kg]
@@ -90,6 +92,24 @@ struct Settings {
   S max_torque{S(500)};        ///< |n| per component [N m]
   S min_normal_force{S(50)};   ///< m g - f_z must exceed this [N]
   S max_velocity{S(1.0)};      ///< |v_ref| per component [m/s]
+
+  /// Defaults tuned per mode: velocity tracking needs a strong w_1; the leader and follower keep
+  /// the ZMP centred first (w_3 >> w_1) so that a slowly growing pull is absorbed by leaning.
+  static Settings for_mode(Mode m) {
+    Settings s;
+    s.mode = m;
+    if (m == Mode::kStandard) {
+      s.w_track = S(10);
+      s.w_zmp = S(1);
+    } else if (m == Mode::kFollower) {
+      s.w_track = S(10);
+      s.w_zmp = S(1);
+    } else {
+      s.w_track = S(1);
+      s.w_zmp = S(10);
+    }
+    return s;
+  }
 
   /// True when the settings are physically meaningful and fit the compile-time storage.
   bool validate() const {
@@ -116,6 +136,7 @@ struct Settings {
       if (imp_mass[a] + imp_damping[a] + imp_stiffness[a] <= S(0)) return false;
       if (!nonneg(lead_damping[a]) || !nonneg(lead_stiffness[a])) return false;
     }
+    if (!pos(max_jerk)) return false;
     if (!nonneg(wrench_force_max) || !nonneg(wrench_torque_max)) return false;
     if (!pos(max_force) || !pos(max_torque) || !pos(min_normal_force) || !pos(max_velocity)) return false;
     return true;

@@ -4,3 +4,9 @@ endif()
 cocarry_add_test(wpg_model_test
   SOURCES model_test.cpp
   DEPS cocarry_wpg)
+if(TARGET cocarry_wpg_tools)
+  cocarry_add_test(wpg_walk_test
+    SOURCES walk_test.cpp
+    DEPS cocarry_wpg_tools
+    LABELS host)
+endif()

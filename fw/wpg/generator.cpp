@@ -1,0 +1,348 @@
+#include "fw/wpg/generator.hpp"
+
+#include <cmath>
+
+namespace cocarry::wpg {
+
+namespace {
+
+template <typename S>
+S seconds(std::int64_t us) {
+  return static_cast<S>(us) / S(1000000);
+}
+
+template <typename S>
+bool finite3(const Vec3<S>& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+template <typename S>
+FootPose<S> compose(const FootPose<S>& parent, S lx, S ly, S yaw) {
+  const S c = std::cos(parent.yaw), s = std::sin(parent.yaw);
+  return {parent.x + c * lx - s * ly, parent.y + s * lx + c * ly, yaw};
+}
+
+}  // namespace
+
+template <typename S>
+ForcePredictor<S>& Wpg<S>::predictor() {
+  if (custom_predictor_ != nullptr) return *custom_predictor_;
+  if (st_.predictor == Predictor::kLinear) return linear_;
+  return constant_;
+}
+
+template <typename S>
+WpgStatus Wpg<S>::init(const Settings<S>& settings, const FootPose<S>& left, const FootPose<S>& right,
+                       std::int64_t now_us) {
+  if (!settings.validate()) return WpgStatus::kInvalidSettings;
+  const bool feet_ok = std::isfinite(left.x) && std::isfinite(left.y) && std::isfinite(left.yaw) &&
+                       std::isfinite(right.x) && std::isfinite(right.y) && std::isfinite(right.yaw);
+  if (!feet_ok) return WpgStatus::kInvalidSettings;
+  st_ = settings;
+  timing_.walk_start_us = now_us + st_.initial_double_support_us;
+  timing_.single_us = st_.single_support_us;
+  timing_.double_us = st_.double_support_us;
+  timing_.first_swing = st_.first_swing_foot;
+  timing_.walk = st_.walk;
+  t_init_us_ = now_us;
+  left_ = left;
+  right_ = right;
+  landings_done_ = 0;
+  const Vec2<S> mid((left.x + right.x) / S(2), (left.y + right.y) / S(2));
+  lead_ref_ = mid;
+  lead_ref_t_us_ = now_us;
+  anchor_ = mid;
+  linear_.set_limits(5, st_.max_force, st_.max_torque);
+  constant_.reset();
+  linear_.reset();
+  if (custom_predictor_ != nullptr) custom_predictor_->reset();
+  ws_.reset();
+  have_prev_matrices_ = false;
+  swing_step_ = -1;
+  qp_settings_ = qp::Settings{};
+  qp_settings_.warm_start = true;
+  qp_settings_.max_iterations = 300;
+
+  // A plan at rest over the middle of the feet until the first solve.
+  Plan<S>& p = plans_.back();
+  p.valid = true;
+  p.t0_us = now_us;
+  p.sequence = ++sequence_;
+  for (int a = 0; a < 2; ++a) {
+    for (int k = 0; k <= kHorizon; ++k) p.state[a][k] = AxisState<S>(mid(a), S(0), S(0));
+    for (int k = 0; k < kHorizon; ++k) p.jerk[a][k] = S(0);
+  }
+  for (int k = 0; k < kHorizon; ++k) {
+    p.force[k].setZero();
+    p.torque[k].setZero();
+  }
+  p.force_t0.setZero();
+  p.torque_t0.setZero();
+  for (int j = 0; j < kMaxFootsteps; ++j) p.steps[j] = PlannedStep<S>{};
+  for (int j = 0; j < kMaxFootsteps; ++j) p.steps[j].step.land_time_us = INT64_MAX;
+  p.left = left_;
+  p.right = right_;
+  plans_.publish();
+  ready_ = true;
+  last_status_ = WpgStatus::kOk;
+  info_ = PlanInfo{};
+  info_.status = WpgStatus::kOk;
+  return WpgStatus::kOk;
+}
+
+template <typename S>
+WpgStatus Wpg<S>::check_input(const WpgInput<S>& in) const {
+  if (!finite3(in.force) || !finite3(in.torque)) return WpgStatus::kInvalidWrench;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(in.force(i)) > st_.max_force || std::abs(in.torque(i)) > st_.max_torque) {
+      return WpgStatus::kInvalidWrench;
+    }
+  }
+  if (st_.mass * st_.gravity - in.force.z() <= st_.min_normal_force) return WpgStatus::kNoNormalForce;
+  if (!std::isfinite(in.velocity_ref.x()) || !std::isfinite(in.velocity_ref.y()) || !std::isfinite(in.heading_ref)) {
+    return WpgStatus::kInvalidReference;
+  }
+  if (std::abs(in.velocity_ref.x()) > st_.max_velocity || std::abs(in.velocity_ref.y()) > st_.max_velocity) {
+    return WpgStatus::kInvalidReference;
+  }
+  if (in.now_us < plans_.front().t0_us) return WpgStatus::kInvalidReference;  // time must not go back
+  return WpgStatus::kOk;
+}
+
+template <typename S>
+void Wpg<S>::planned_state_at(const Plan<S>& p, std::int64_t t_us, AxisState<S> (&x)[2]) const {
+  const std::int64_t dt = t_us - p.t0_us;
+  const std::int64_t k = dt / kSamplePeriodUs;
+  for (int a = 0; a < 2; ++a) {
+    if (dt < 0) {
+      x[a] = p.state[a][0];
+    } else if (k >= kHorizon) {
+      x[a] = AxisState<S>(p.state[a][kHorizon](0), S(0), S(0));  // exhausted: hold the position at rest
+    } else {
+      const int ki = static_cast<int>(k);
+      x[a] = integrate(p.state[a][ki], p.jerk[a][ki], seconds<S>(dt - k * kSamplePeriodUs));
+    }
+  }
+}
+
+template <typename S>
+void Wpg<S>::wrench_at(const Plan<S>& p, std::int64_t t_us, Vec3<S>& f, Vec3<S>& n) const {
+  std::int64_t dt = t_us - p.t0_us;
+  if (dt < 0) dt = 0;
+  const std::int64_t k = dt / kSamplePeriodUs;
+  if (k >= kHorizon) {
+    f = p.force[kHorizon - 1];
+    n = p.torque[kHorizon - 1];
+    return;
+  }
+  const int ki = static_cast<int>(k);
+  const S a = seconds<S>(dt - k * kSamplePeriodUs) / seconds<S>(kSamplePeriodUs);
+  const Vec3<S>& f0 = ki == 0 ? p.force_t0 : p.force[ki - 1];
+  const Vec3<S>& n0 = ki == 0 ? p.torque_t0 : p.torque[ki - 1];
+  f = (S(1) - a) * f0 + a * p.force[ki];
+  n = (S(1) - a) * n0 + a * p.torque[ki];
+}
+
+template <typename S>
+void Wpg<S>::update_landed_feet(std::int64_t now_us) {
+  const Plan<S>& p = plans_.front();
+  for (int j = 0; j < kMaxFootsteps; ++j) {
+    const PlannedStep<S>& s = p.steps[j];
+    if (s.step.land_time_us <= now_us && s.step_index >= landings_done_ && s.step.land_time_us != INT64_MAX) {
+      (s.step.foot == Foot::kLeft ? left_ : right_) = s.step.pose;
+      landings_done_ = s.step_index + 1;
+    }
+  }
+}
+
+template <typename S>
+WpgStatus Wpg<S>::plan(const WpgInput<S>& in) {
+  if (!ready_) return WpgStatus::kNotReady;
+  info_ = PlanInfo{};
+  WpgStatus status = check_input(in);
+  if (status != WpgStatus::kOk) {
+    last_status_ = info_.status = status;
+    return status;
+  }
+  // Leader reference: integrate the reference velocity (eq. 20's c_ref).
+  lead_ref_ += in.velocity_ref * seconds<S>(in.now_us - lead_ref_t_us_);
+  lead_ref_t_us_ = in.now_us;
+
+  predictor().predict(in.force, in.torque, pred_);
+  ZmpCoefficients<S> coef[kHorizon];
+  for (int k = 0; k < kHorizon; ++k) {
+    const S fz = st_.mode == Mode::kStandard ? S(0) : pred_.force[k].z();
+    if (st_.mass * st_.gravity - fz <= st_.min_normal_force) {
+      last_status_ = info_.status = WpgStatus::kNoNormalForce;
+      return info_.status;
+    }
+    coef[k] = zmp_coefficients(st_.mass, st_.com_height, st_.gravity, fz);
+  }
+  info_.zmp_rows_rebuilt = cd_.set_zmp_coefficients(coef);
+
+  AxisState<S> x0[2];
+  planned_state_at(plans_.front(), in.now_us, x0);
+  update_landed_feet(in.now_us);
+  const Schedule<S> sc = build_schedule(st_, timing_, in.now_us, left_, right_, in.heading_ref);
+
+  TrackingReference<S> ref;
+  ref.velocity = in.velocity_ref;
+  ref.anchor = anchor_;
+  const S T = seconds<S>(kSamplePeriodUs);
+  for (int k = 0; k < kHorizon; ++k) ref.position[k] = lead_ref_ + in.velocity_ref * (T * static_cast<S>(k + 1));
+
+  assemble_mpc(st_, cd_, sc, pred_, x0, ref, qp_);
+  const int n = qp_.n;
+  info_.n = n;
+  info_.free_footsteps = sc.used_steps;
+
+  // Tell the solver what changed: H and S_z change when the footstep pattern of the horizon
+  // shifts, stay bit-identical while standing with a constant f_z.
+  std::uint8_t change = qp::kAllChanged;
+  if (have_prev_matrices_ && H_prev_.rows() == n && C_prev_.cols() == n) {
+    info_.hessian_changed = !(H_prev_ == qp_.H);
+    info_.constraints_changed = !(C_prev_ == qp_.C);
+    change = static_cast<std::uint8_t>((info_.hessian_changed ? qp::kHessianChanged : 0) |
+                                       (info_.constraints_changed ? qp::kConstraintsChanged : 0));
+  }
+  if (change != qp::kVectorsOnly) {
+    if (info_.hessian_changed) H_prev_ = qp_.H;
+    if (info_.constraints_changed) C_prev_ = qp_.C;
+  }
+  have_prev_matrices_ = true;
+
+  const qp::QpStatus qs = qp::solve(qp_, qp_settings_, ws_, sol_, qp_info_, change);
+  info_.qp_status = qs;
+  info_.qp_iterations = qp_info_.iterations;
+  if (qs != qp::QpStatus::kOptimal) {
+    status = qs == qp::QpStatus::kInfeasible ? WpgStatus::kInfeasible : WpgStatus::kSolverFailure;
+    // The stored factorisation may describe a failed problem: the next solve starts cold.
+    ws_.reset();
+    have_prev_matrices_ = false;
+    last_status_ = info_.status = status;
+    return status;
+  }
+  fill_plan(in, sc, plans_.back());
+  plans_.publish();
+  last_status_ = info_.status = WpgStatus::kOk;
+  return WpgStatus::kOk;
+}
+
+template <typename S>
+void Wpg<S>::fill_plan(const WpgInput<S>& in, const Schedule<S>& sc, Plan<S>& p) {
+  const S T = seconds<S>(kSamplePeriodUs);
+  AxisState<S> x0[2];
+  planned_state_at(plans_.front(), in.now_us, x0);
+  wrench_at(plans_.front(), in.now_us, p.force_t0, p.torque_t0);
+  p.valid = true;
+  p.t0_us = in.now_us;
+  p.sequence = ++sequence_;
+  for (int a = 0; a < 2; ++a) {
+    p.state[a][0] = x0[a];
+    for (int k = 0; k < kHorizon; ++k) {
+      p.jerk[a][k] = sol_.x(VarLayout::jerk(a, k));
+      p.state[a][k + 1] = integrate(p.state[a][k], p.jerk[a][k], T);
+    }
+  }
+  for (int k = 0; k < kHorizon; ++k) {
+    if (st_.mode == Mode::kStandard) {
+      p.force[k].setZero();
+      p.torque[k].setZero();
+    } else if (st_.mode == Mode::kLeaderWithWrench) {
+      p.force[k] = Vec3<S>(sol_.x(VarLayout::wrench_var(k, 0)), sol_.x(VarLayout::wrench_var(k, 1)),
+                           pred_.force[k].z());
+      p.torque[k] = Vec3<S>(sol_.x(VarLayout::wrench_var(k, 2)), sol_.x(VarLayout::wrench_var(k, 3)),
+                            pred_.torque[k].z());
+    } else {
+      p.force[k] = pred_.force[k];
+      p.torque[k] = pred_.torque[k];
+    }
+  }
+  const std::int64_t first = landings_until(timing_, in.now_us);
+  FootPose<S> prev = sc.foot0_pose;
+  for (int j = 1; j <= kMaxFootsteps; ++j) {
+    PlannedStep<S>& s = p.steps[j - 1];
+    const PlannedFootstep<S>& f = sc.step[j];
+    s.step_index = first + j - 1;
+    s.free = f.free;
+    s.step.foot = f.foot;
+    s.step.land_time_us = timing_.walk ? f.land_us : INT64_MAX;
+    s.step.pose = compose(prev, sol_.x(VarLayout::step(j, 0)), sol_.x(VarLayout::step(j, 1)), f.yaw);
+    prev = s.step.pose;
+  }
+  p.left = left_;
+  p.right = right_;
+}
+
+template <typename S>
+WpgStatus Wpg<S>::sample(std::int64_t t_us, WpgReference<S>& out) {
+  out = WpgReference<S>{};
+  out.stamp_us = t_us;
+  const Plan<S>& p = plans_.front();
+  if (!ready_ || !p.valid) {
+    out.plan_status = WpgStatus::kNotReady;
+    return out.plan_status;
+  }
+  AxisState<S> x[2];
+  planned_state_at(p, t_us, x);
+  const bool exhausted = t_us - p.t0_us >= kHorizon * kSamplePeriodUs;
+  out.com_pos = Vec3<S>(x[0](0), x[1](0), st_.com_height);
+  out.com_vel = Vec3<S>(x[0](1), x[1](1), S(0));
+  out.com_acc = Vec3<S>(x[0](2), x[1](2), S(0));
+  Vec3<S> f, n;
+  wrench_at(p, t_us, f, n);
+  out.zmp = zmp_eq7<S>(Vec2<S>(x[0](0), x[1](0)), Vec2<S>(x[0](2), x[1](2)), f, n, st_.mass, st_.com_height,
+                       st_.gravity);
+
+  const PhaseAt ph = phase_at(timing_, t_us);
+  out.phase = support_phase(ph);
+  out.left_foot = p.left;
+  out.right_foot = p.right;
+  const PlannedStep<S>* target = nullptr;
+  for (int j = 0; j < kMaxFootsteps; ++j) {
+    const PlannedStep<S>& s = p.steps[j];
+    if (s.step.land_time_us == INT64_MAX) continue;
+    if (s.step.land_time_us <= t_us) {
+      (s.step.foot == Foot::kLeft ? out.left_foot : out.right_foot) = s.step.pose;
+    } else {
+      out.next_steps[out.next_step_count++] = s.step;
+    }
+    if (ph.kind == PhaseKind::kSingleSupport && s.step_index == ph.step) target = &s;
+  }
+
+  if (ph.kind == PhaseKind::kSingleSupport && target != nullptr) {
+    const FootPose<S>& lift = ph.swing == Foot::kLeft ? out.left_foot : out.right_foot;
+    const S t_swf = seconds<S>(timing_.single_us);
+    const S tau = seconds<S>(t_us - ph.start_us);
+    const FootPose<S>& goal = target->step.pose;
+    const S goal_yaw = lift.yaw + wrap_angle(goal.yaw - lift.yaw);
+    if (swing_step_ != ph.step) {
+      swing_step_ = ph.step;
+      swing_x_ = SwingCubic<S>::from_rest(lift.x, goal.x, t_swf);
+      swing_y_ = SwingCubic<S>::from_rest(lift.y, goal.y, t_swf);
+      swing_yaw_ = SwingCubic<S>::from_rest(lift.yaw, goal_yaw, t_swf);
+    }
+    if (swing_x_.p_f != goal.x) swing_x_ = swing_x_.retarget(tau, goal.x);
+    if (swing_y_.p_f != goal.y) swing_y_ = swing_y_.retarget(tau, goal.y);
+    if (swing_yaw_.p_f != goal_yaw) swing_yaw_ = swing_yaw_.retarget(tau, goal_yaw);
+    const Pva<S> sx = swing_x_.eval(tau), sy = swing_y_.eval(tau), sz = swing_z_eq24(st_.step_height, t_swf, tau);
+    const Pva<S> syaw = swing_yaw_.eval(tau);
+    out.swing.active = true;
+    out.swing.foot = ph.swing;
+    out.swing.pos = Vec3<S>(sx.p, sy.p, sz.p);
+    out.swing.vel = Vec3<S>(sx.v, sy.v, sz.v);
+    out.swing.acc = Vec3<S>(sx.a, sy.a, sz.a);
+    out.swing.yaw = syaw.p;
+    out.swing.yaw_rate = syaw.v;
+    out.swing.phase = tau / t_swf;
+  }
+  out.plan_status = exhausted ? WpgStatus::kPlanExhausted : last_status_;
+  out.plan_sequence = p.sequence;
+  out.plan_stamp_us = p.t0_us;
+  return out.plan_status;
+}
+
+template class Wpg<double>;
+template class Wpg<float>;
+
+}  // namespace cocarry::wpg

@@ -1,0 +1,141 @@
+#include "fw/wpg/mpc_qp.hpp"
+
+namespace cocarry::wpg {
+
+namespace {
+
+/// H += w a a' (lower triangle), g += w b a.
+template <typename S>
+void accumulate(const SparseRow<S>& r, S w, MpcProblem<S>& qp) {
+  for (int a = 0; a < r.nnz; ++a) {
+    const int ia = r.idx[a];
+    const S wa = w * r.val[a];
+    qp.g(ia) += wa * r.constant;
+    for (int b = 0; b < r.nnz; ++b) {
+      const int ib = r.idx[b];
+      if (ib <= ia) qp.H(ia, ib) += wa * r.val[b];
+    }
+  }
+}
+
+/// a0 c + a1 c_dot + a2 c_ddot of one axis at sample k + 1, as one row.
+template <typename S>
+SparseRow<S> com_combination(const Condensing<S>& cd, int k, int axis, const AxisState<S>& x0, S a0, S a1, S a2) {
+  SparseRow<S> r;
+  for (int i = 0; i <= k; ++i) {
+    r.push(VarLayout::jerk(axis, i), a0 * cd.U(0)(k, i) + a1 * cd.U(1)(k, i) + a2 * cd.U(2)(k, i));
+  }
+  r.constant = a0 * cd.P(0).row(k).dot(x0) + a1 * cd.P(1).row(k).dot(x0) + a2 * cd.P(2).row(k).dot(x0);
+  return r;
+}
+
+}  // namespace
+
+template <typename S>
+void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule<S>& sc,
+                  const WrenchPrediction<S>& pred, const AxisState<S> (&x0)[2], const TrackingReference<S>& ref,
+                  MpcProblem<S>& qp) {
+  VarLayout lay;
+  lay.wrench = st.mode == Mode::kLeaderWithWrench;
+  const int n = lay.n();
+  qp.resize(n, 0, kZmpRows);
+
+  // Standard WPG: no wrench at all (Sect. 3.2.2).
+  WrenchPrediction<S> none;
+  for (int k = 0; k < kHorizon; ++k) {
+    none.force[k].setZero();
+    none.torque[k].setZero();
+  }
+  const WrenchPrediction<S>& wrench = st.mode == Mode::kStandard ? none : pred;
+
+  // w2 ||u~||^2 (eq. 11).
+  for (int i = 0; i < kJerkVars; ++i) {
+    qp.H(i, i) += st.w_jerk;
+    qp.set_var_range(i, -st.max_jerk, st.max_jerk);
+  }
+
+  for (int k = 0; k < kHorizon; ++k) {
+    const SparseRow<S> ex = cd.zmp_relative_row(k, 0, x0, sc, wrench, lay.wrench);
+    const SparseRow<S> ey = cd.zmp_relative_row(k, 1, x0, sc, wrench, lay.wrench);
+    // w3 ||z~||^2 (eq. 12).
+    accumulate(ex, st.w_zmp, qp);
+    accumulate(ey, st.w_zmp, qp);
+    // eq. 14 in the local frame of the support foot.
+    const Eigen::Matrix<S, 2, 2> R = rot2(sc.sample[k].yaw);
+    const SampleFrame<S>& fr = sc.sample[k];
+    for (int a = 0; a < 2; ++a) {
+      const int row = 2 * k + a;
+      for (int i = 0; i < ex.nnz; ++i) qp.C(row, ex.idx[i]) += R(0, a) * ex.val[i];
+      for (int i = 0; i < ey.nnz; ++i) qp.C(row, ey.idx[i]) += R(1, a) * ey.val[i];
+      const S c = R(0, a) * ex.constant + R(1, a) * ey.constant;
+      qp.set_row_range(row, fr.lo(a) - c, fr.hi(a) - c);
+    }
+    // w1 tracking term.
+    for (int axis = 0; axis < 2; ++axis) {
+      SparseRow<S> r;
+      switch (st.mode) {
+        case Mode::kStandard:
+          r = com_combination(cd, k, axis, x0[axis], S(0), S(1), S(0));
+          r.constant -= ref.velocity(axis);
+          break;
+        case Mode::kLeader:
+        case Mode::kLeaderWithWrench: {
+          const S B = st.lead_damping[axis], K = st.lead_stiffness[axis];
+          r = com_combination(cd, k, axis, x0[axis], -K, -B, S(-1));
+          r.constant += B * ref.velocity(axis) + K * ref.position[k](axis);
+          break;
+        }
+        case Mode::kFollower: {
+          const S im = S(1) / st.mass;
+          r = com_combination(cd, k, axis, x0[axis], st.imp_stiffness[axis] * im, st.imp_damping[axis] * im,
+                              st.imp_mass[axis] * im);
+          r.constant -= (st.imp_stiffness[axis] * ref.anchor(axis) + pred.force[k](axis)) * im;
+          break;
+        }
+      }
+      accumulate(r, st.w_track, qp);
+    }
+  }
+
+  // Footsteps (eq. 16): free ones bounded, the others fixed at their nominal value.
+  for (int j = 1; j <= kMaxFootsteps; ++j) {
+    const PlannedFootstep<S>& f = sc.step[j];
+    for (int c = 0; c < 2; ++c) {
+      const int i = VarLayout::step(j, c);
+      qp.H(i, i) += st.w_footstep;
+      qp.g(i) -= st.w_footstep * f.nominal(c);
+      if (f.free) {
+        qp.set_var_range(i, f.lo(c), f.hi(c));
+      } else {
+        qp.set_var_range(i, f.nominal(c), f.nominal(c));
+      }
+    }
+  }
+
+  // Wrench in x (eq. 22): minimised and bounded.
+  if (lay.wrench) {
+    for (int k = 0; k < kHorizon; ++k) {
+      for (int c = 0; c < kWrenchVars; ++c) {
+        const int i = VarLayout::wrench_var(k, c);
+        const bool force = c < 2;
+        qp.H(i, i) += force ? st.w_wrench_force : st.w_wrench_torque;
+        const S lim = force ? st.wrench_force_max : st.wrench_torque_max;
+        qp.set_var_range(i, -lim, lim);
+      }
+    }
+  }
+
+  // Mirror the lower triangle (the solver reads the lower one; tests and tools read both).
+  for (int c = 0; c < n; ++c) {
+    for (int r = c + 1; r < n; ++r) qp.H(c, r) = qp.H(r, c);
+  }
+}
+
+template void assemble_mpc<double>(const Settings<double>&, const Condensing<double>&, const Schedule<double>&,
+                                   const WrenchPrediction<double>&, const AxisState<double> (&)[2],
+                                   const TrackingReference<double>&, MpcProblem<double>&);
+template void assemble_mpc<float>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
+                                  const WrenchPrediction<float>&, const AxisState<float> (&)[2],
+                                  const TrackingReference<float>&, MpcProblem<float>&);
+
+}  // namespace cocarry::wpg

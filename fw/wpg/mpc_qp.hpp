@@ -1,0 +1,47 @@
+#pragma once
+// Assembly of the MPC QPs of Sect. 3.2 into the solver's static storage:
+//   min  w1 ||tracking||^2 + w2 ||u~||^2 + w3 ||z~||^2 (+ w4 ||f~||^2) + w_r ||r~ - r_nom||^2
+//   s.t. z_lo - s_z <= S_z x <= z_hi - s_z   (eq. 14, local support-foot frames)
+//        r_lo <= r~ <= r_hi                  (eq. 16; footsteps outside the horizon: lo = hi)
+//        f_lo <= f~ <= f_hi                  (eq. 22, leader with the wrench in x)
+// tracking: standard  c_dot - v_ref                                  (velocity tracking)
+//           leader    (c_ddot_ref - c_ddot) + B (c_dot_ref - c_dot) + K (c_ref - c)   (eq. 20-21)
+//           follower  (M c_ddot + B c_dot + K (c - c_anchor) - f) / m  (eq. 17-18; / m: same units)
+// Objectives are sums of squared sparse rows (condensing.hpp): H = sum w a a', g = sum w b a
+// (the 1/2 of the solver's objective absorbs the factor 2). The ZMP objective is rotation
+// invariant and is summed in world axes; the constraints are rotated into the local frames.
+#include <cstdint>
+
+#include "fw/wpg/condensing.hpp"
+#include "fw/wpg/settings.hpp"
+#include "solvers/qp/dense_qp.hpp"
+
+namespace cocarry::wpg {
+
+template <typename S>
+using MpcProblem = qp::Problem<S, kMaxVars, 0, kZmpRows>;
+
+/// Mode-specific reference of the tracking term for the samples 1..N.
+template <typename S>
+struct TrackingReference {
+  Vec2<S> velocity{Vec2<S>::Zero()};        ///< standard: v_ref; leader: c_dot_ref
+  Vec2<S> position[kHorizon];               ///< leader: c_ref(t_k)
+  Vec2<S> anchor{Vec2<S>::Zero()};          ///< follower: rest position of the stiffness K
+};
+
+/// Fills `qp` (resized to the mode's n and 2N rows). Writes every entry it uses, so the result
+/// is bit-identical for identical inputs (the caller detects unchanged H and C).
+template <typename S>
+void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule<S>& sc,
+                  const WrenchPrediction<S>& pred, const AxisState<S> (&x0)[2], const TrackingReference<S>& ref,
+                  MpcProblem<S>& qp);
+
+extern template void assemble_mpc<double>(const Settings<double>&, const Condensing<double>&,
+                                          const Schedule<double>&, const WrenchPrediction<double>&,
+                                          const AxisState<double> (&)[2], const TrackingReference<double>&,
+                                          MpcProblem<double>&);
+extern template void assemble_mpc<float>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
+                                         const WrenchPrediction<float>&, const AxisState<float> (&)[2],
+                                         const TrackingReference<float>&, MpcProblem<float>&);
+
+}  // namespace cocarry::wpg

@@ -1,0 +1,56 @@
+#pragma once
+// Host-side driver of the WPG (tests, CLI, benchmarks): runs plan() every 100 ms and sample()
+// every 5 ms over a scenario and logs every sample. Uses the standard library (host only).
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "fw/wpg/generator.hpp"
+
+namespace cocarry::wpg::tools {
+
+struct WalkScenario {
+  Settings<double> settings{};
+  double duration_s{20.0};
+  Eigen::Vector2d velocity{0.1, 0.0};  ///< reference (standard / leader)
+  /// Optional time-varying reference velocity (overrides `velocity`).
+  std::function<Eigen::Vector2d(double t)> velocity_fn{};
+  double heading{0.0};
+  /// External wrench [f; n] at time t (default: none).
+  std::function<void(double t, Eigen::Vector3d& f, Eigen::Vector3d& n)> wrench{};
+  FootPose<double> left{0.0, 0.095, 0.0};
+  FootPose<double> right{0.0, -0.095, 0.0};
+  bool time_plans{false};  ///< measure the wall-clock time of each plan() call
+};
+
+struct SampleLog {
+  WpgReference<double> ref;
+  Eigen::Vector3d force;
+  Eigen::Vector3d torque;
+  /// ZMP in the frame of the current support (sole centre, or standing midpoint) and the box.
+  double zmp_margin;  ///< signed distance of the ZMP to the edge of polygon-minus-margin (>= 0 inside)
+};
+
+struct PlanLog {
+  double t;
+  WpgStatus status;
+  int iterations;
+  int n;
+  double micros;  ///< wall clock of plan() (when timed)
+  Eigen::Vector4d wrench0;  ///< first-interval wrench used by the plan (fx, fy, nx, ny)
+};
+
+struct WalkLog {
+  std::vector<SampleLog> samples;
+  std::vector<PlanLog> plans;
+  WpgStatus init_status{WpgStatus::kNotReady};
+};
+
+/// Runs the scenario with its own static-size generator (one object, reused: no heap in ticks).
+WalkLog run_walk(const WalkScenario& sc, Wpg<double>& wpg);
+
+/// Margin of a ZMP sample w.r.t. the polygon minus the security margins of `st`: the ZMP must be
+/// inside one of the soles on the ground (in DS: either sole or the standing box of both).
+double zmp_margin(const Settings<double>& st, const WpgReference<double>& r);
+
+}  // namespace cocarry::wpg::tools

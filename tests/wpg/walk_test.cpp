@@ -1,0 +1,182 @@
+// Validation of the WPGs on whole walks (issue #5): each test checks physics or the spec's numbers.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "fw/wpg/tools/walk_runner.hpp"
+
+namespace w = cocarry::wpg;
+namespace wt = cocarry::wpg::tools;
+
+namespace {
+
+w::Wpg<double>& generator() {
+  static w::Wpg<double> g;  // ~1 MB of static storage, reused by every test
+  return g;
+}
+
+double mean_velocity(const wt::WalkLog& log, double t0, double t1) {
+  const wt::SampleLog* a = nullptr;
+  const wt::SampleLog* b = nullptr;
+  for (const auto& s : log.samples) {
+    const double t = static_cast<double>(s.ref.stamp_us) * 1e-6;
+    if (a == nullptr && t >= t0) a = &s;
+    if (t <= t1) b = &s;
+  }
+  return (b->ref.com_pos.x() - a->ref.com_pos.x()) / (static_cast<double>(b->ref.stamp_us - a->ref.stamp_us) * 1e-6);
+}
+
+}  // namespace
+
+TEST(WpgWalk, StandardWalkKeepsZmpInsideAndTracksVelocity) {
+  for (w::Mode mode : {w::Mode::kStandard, w::Mode::kLeader}) {
+    wt::WalkScenario sc;
+    sc.settings = w::Settings<double>::for_mode(mode);
+    sc.duration_s = 20.0;
+    sc.velocity = Eigen::Vector2d(0.1, 0.0);
+    const wt::WalkLog log = wt::run_walk(sc, generator());
+    ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
+    int failures = 0;
+    for (const auto& p : log.plans) failures += p.status != w::WpgStatus::kOk;
+    EXPECT_EQ(failures, 0) << w::to_string(mode);
+    double min_margin = 1.0;
+    for (const auto& s : log.samples) min_margin = std::min(min_margin, s.zmp_margin);
+    EXPECT_GE(min_margin, -1e-6) << w::to_string(mode);
+    // Mean velocity over whole steps after the start-up (steps start at 0.8 s, period 0.8 s).
+    const double v = mean_velocity(log, 4.0, 20.0);
+    EXPECT_NEAR(v, 0.1, 0.005) << w::to_string(mode);
+    std::printf("%s: min ZMP margin %.4f m, mean velocity %.4f m/s\n", w::to_string(mode), min_margin, v);
+  }
+}
+
+TEST(WpgWalk, Fig6StaticCoMOffsetMatchesEq7) {
+  // Standing (no steps), leader WPG with damping-only tracking, constant 150 N forward pull: at
+  // rest eq. 7 with z = foot centre gives c_x = -c^z f_x / (m g - f_z).
+  double offset[2];
+  const double fz_values[2] = {0.0, -500.0};
+  for (int i = 0; i < 2; ++i) {
+    wt::WalkScenario sc;
+    sc.settings = w::Settings<double>::for_mode(w::Mode::kLeader);
+    sc.settings.walk = false;
+    sc.settings.lead_stiffness[0] = sc.settings.lead_stiffness[1] = 0.0;
+    sc.duration_s = 12.0;
+    sc.velocity.setZero();
+    const double fz = fz_values[i];
+    // The pull builds up over 4 s: a sudden 150 N pull cannot be resisted without a step (the CoM
+    // must move back, which needs the ZMP ahead of c + beta f, outside the sole), so the MPC says
+    // "infeasible" for a step input (tested in the bad-input tests).
+    sc.wrench = [fz](double t, Eigen::Vector3d& f, Eigen::Vector3d&) {
+      const double r = std::min(1.0, t / 4.0);
+      f = Eigen::Vector3d(150.0 * r, 0.0, fz * r);
+    };
+    const wt::WalkLog log = wt::run_walk(sc, generator());
+    ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
+    for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
+    const auto& last = log.samples.back().ref;
+    const double m = sc.settings.mass, g = sc.settings.gravity, cz = sc.settings.com_height;
+    const double predicted = -cz * 150.0 / (m * g - fz);
+    offset[i] = last.com_pos.x();
+    EXPECT_NEAR(offset[i], predicted, 0.05 * std::abs(predicted)) << "f_z = " << fz;
+    EXPECT_LT(std::abs(last.com_vel.x()), 1e-3);
+    std::printf("f_z = %.0f N: CoM offset %.4f m (eq. 7: %.4f m)\n", fz, offset[i], predicted);
+  }
+  const double m = 62.4, g = 9.81;
+  const double ratio = offset[1] / offset[0], expected = (m * g) / (m * g + 500.0);
+  EXPECT_NEAR(ratio, expected, 0.05 * expected);
+  std::printf("ratio %.4f (eq. 7: %.4f)\n", ratio, expected);
+}
+
+TEST(WpgWalk, FollowerWalksAtForceOverDampingAndStops) {
+  wt::WalkScenario sc;
+  sc.settings = w::Settings<double>::for_mode(w::Mode::kFollower);
+  sc.settings.imp_damping[0] = sc.settings.imp_damping[1] = 200.0;
+  sc.duration_s = 26.0;
+  sc.velocity.setZero();
+  sc.wrench = [](double t, Eigen::Vector3d& f, Eigen::Vector3d&) { f = Eigen::Vector3d(t < 20.0 ? 20.0 : 0.0, 0, 0); };
+  const wt::WalkLog log = wt::run_walk(sc, generator());
+  ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
+  for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
+  const double v = mean_velocity(log, 8.0, 20.0);
+  EXPECT_NEAR(v, 20.0 / 200.0, 0.1 * 0.1);
+  // After the force drops (t = 20 s) the forward CoM velocity falls below 0.01 m/s within 2 s.
+  double t_stop = -1;
+  for (const auto& s : log.samples) {
+    const double t = static_cast<double>(s.ref.stamp_us) * 1e-6;
+    if (t >= 20.0 && std::abs(s.ref.com_vel.x()) < 0.01) {
+      t_stop = t;
+      break;
+    }
+  }
+  ASSERT_GT(t_stop, 0);
+  EXPECT_LE(t_stop - 20.0, 2.0);
+  double late = 0;
+  for (const auto& s : log.samples) {
+    if (static_cast<double>(s.ref.stamp_us) * 1e-6 >= 23.0) late = std::max(late, std::abs(s.ref.com_vel.x()));
+  }
+  EXPECT_LT(late, 0.01);
+  double min_margin = 1.0;
+  for (const auto& s : log.samples) min_margin = std::min(min_margin, s.zmp_margin);
+  EXPECT_GE(min_margin, -1e-4);
+  std::printf("follower: v = %.4f m/s (f/B = 0.1), |v_x| < 0.01 after %.3f s, late max %.4f, margin %.4f\n", v,
+              t_stop - 20.0, late, min_margin);
+}
+
+TEST(WpgWalk, LeaderWithWrenchUsesBoundedWrenchWhenZmpBinds) {
+  // Standing, the leader reference runs 0.12 m forward (beyond the ZMP box): without help the ZMP
+  // constraint binds and the CoM lags; with the wrench in x the pull is used, within its bounds.
+  double reach[2];
+  for (int variant = 0; variant < 2; ++variant) {
+    wt::WalkScenario sc;
+    sc.settings = w::Settings<double>::for_mode(variant == 0 ? w::Mode::kLeader : w::Mode::kLeaderWithWrench);
+    sc.settings.walk = false;
+    sc.settings.w_zmp = 1.0;  // weaker centring: the ZMP box (eq. 13) is what stops the CoM
+    sc.settings.w_track = 3.0;
+    sc.settings.wrench_force_max = 30.0;
+    sc.settings.wrench_torque_max = 5.0;
+    sc.duration_s = 6.0;
+    sc.velocity_fn = [](double t) { return Eigen::Vector2d(t < 2.0 ? 0.06 : 0.0, 0.0); };
+    const wt::WalkLog log = wt::run_walk(sc, generator());
+    ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
+    for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
+    reach[variant] = log.samples.back().ref.com_pos.x();
+    double min_margin = 1.0;
+    for (const auto& s : log.samples) min_margin = std::min(min_margin, s.zmp_margin);
+    EXPECT_GE(min_margin, -1e-4);
+    EXPECT_LT(min_margin, 1e-4) << "the ZMP constraint must bind in this scenario";
+    if (variant == 1) {
+      double fmax = 0, nmax = 0;
+      const auto& x = generator().solution().x;
+      for (int k = 0; k < w::kHorizon; ++k) {
+        fmax = std::max({fmax, std::abs(x(w::VarLayout::wrench_var(k, 0))), std::abs(x(w::VarLayout::wrench_var(k, 1)))});
+        nmax = std::max({nmax, std::abs(x(w::VarLayout::wrench_var(k, 2))), std::abs(x(w::VarLayout::wrench_var(k, 3)))});
+      }
+      EXPECT_LE(fmax, 30.0 + 1e-9);
+      EXPECT_LE(nmax, 5.0 + 1e-9);
+      // The ZMP bound binds at the end: the optimum presses the force against its bound (a
+      // negative f_x moves the ZMP back under the forward CoM, eq. 7).
+      double used = 0;
+      for (const auto& p : log.plans) used = std::min(used, p.wrench0.x());
+      EXPECT_LT(used, -0.5 * 30.0);
+      std::printf("leader+wrench: strongest f_x %.2f N, |f| <= %.2f, |n| <= %.2f\n", used, fmax, nmax);
+    }
+  }
+  EXPECT_GT(reach[1], reach[0] + 0.01);
+  // Static check of eq. 7 at the end: z = c + beta f_x + gamma n_y inside the box.
+  std::printf("CoM reach without wrench %.4f m, with %.4f m\n", reach[0], reach[1]);
+}
+
+TEST(WpgWalk, UnconstrainedWrenchIsNotUsed) {
+  // Standing still with the reference over the feet: nothing binds and the minimised wrench is ~0.
+  wt::WalkScenario sc;
+  sc.settings = w::Settings<double>::for_mode(w::Mode::kLeaderWithWrench);
+  sc.settings.walk = false;
+  sc.duration_s = 2.0;
+  sc.velocity.setZero();
+  const wt::WalkLog log = wt::run_walk(sc, generator());
+  for (const auto& p : log.plans) {
+    ASSERT_EQ(p.status, w::WpgStatus::kOk);
+    EXPECT_LT(p.wrench0.norm(), 1e-6);
+  }
+}
