@@ -10,3 +10,8 @@ if(TARGET cocarry_wpg_tools)
     DEPS cocarry_wpg_tools
     LABELS host)
 endif()
+if(TARGET cocarry_alloc_guard)
+  cocarry_add_test(wpg_robustness_test
+    SOURCES robustness_test.cpp
+    DEPS cocarry_wpg cocarry_alloc_guard)
+endif()
