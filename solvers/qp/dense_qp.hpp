@@ -167,7 +167,7 @@ struct Workspace {
     v.col_scale = col_scale.data(); v.eq_scale = eq_scale.data(); v.row_scale = row_scale.data();
     v.x = x.data(); v.g = gs.data(); v.mult = mult.data(); v.slack = slack.data();
     v.d = d.data(); v.z = z.data(); v.r = r.data(); v.t = t.data(); v.rhs = rhs.data();
-    v.lo = lo.data(); v.hi = hi.data(); v.mlo = mlo.data(); v.mhi = mhi.data(); v.viol = viol.data();
+    v.lo = lo.data(); v.hi = hi.data(); v.mlo = mlo.data(); v.mhi = mhi.data(); v.viol = viol.data(); v.e = e.data();
     v.active = active.data(); v.guess = guess.data();
     v.row_state = row_state.data(); v.bound_state = bound_state.data();
     return v;
@@ -182,6 +182,7 @@ struct Workspace {
   std::array<S, kCapEq> eq_scale{};
   std::array<S, kCapIneq> row_scale{};
   std::array<S, kCapIneq + kMaxN> slack{}, lo{}, hi{}, mlo{}, mhi{}, viol{};
+  std::array<S, 4 * kMaxN> e{};
   std::array<std::int32_t, kMaxN> active{}, guess{};
   std::array<std::uint8_t, kCapIneq> row_state{};
   std::array<std::uint8_t, kMaxN> bound_state{};

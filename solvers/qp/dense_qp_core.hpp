@@ -77,6 +77,7 @@ struct WorkspaceView {
   S* mlo = nullptr;        ///< m + n: 1 where the lower side exists and the entry is inactive, else 0
   S* mhi = nullptr;        ///< m + n: same for the upper side
   S* viol = nullptr;       ///< m + n: scratch of the violation search
+  S* e = nullptr;          ///< 4 n: scratch of the iterative refinement
   std::int32_t* active = nullptr;     ///< n, active list: constraint code (see dense_qp_core_impl.hpp)
   std::int32_t* guess = nullptr;      ///< n, warm-start active list
   std::uint8_t* row_state = nullptr;  ///< max_ineq: 0 inactive, kLower / kUpper active side

@@ -80,6 +80,8 @@ class GoldfarbIdnani {
   bool add_without_step(std::int32_t c);  // used to rebuild a warm-start / equality set
   // --- sub-problem -----------------------------------------------------------------------
   bool solve_active_subproblem();  // x, mult from J, R and the active right-hand sides
+  bool solve_eqp(const S* grad, const S* rhs, S* x, S* u);  // the same for any gradient / rhs
+  bool refine();
   bool back_substitute(const S* rhs, S* out) const;  // R out = rhs
   bool forward_substitute(const S* rhs, S* out) const;  // R' out = rhs
   void compute_slacks();
@@ -380,22 +382,64 @@ bool GoldfarbIdnani<S>::forward_substitute(const S* rhs, S* out) const {
 // Minimiser of 1/2 x'Hx + g'x with the active constraints as equalities:
 // x = J1 R^-T b_A - J2 J2' g, and R u = R^-T b_A + J1' g (so that H x + g = N u).
 template <typename S>
-bool GoldfarbIdnani<S>::solve_active_subproblem() {
+bool GoldfarbIdnani<S>::solve_eqp(const S* grad, const S* rhs, S* x, S* u) {
   const int n = n_;
   const int q = st_.q;
-  S* y = w_.z;    // J' g
-  S* w1 = w_.r;   // R^-T b_A
-  S* rhs = w_.rhs;
-  for (int k = 0; k < q; ++k) rhs[k] = rhs_of(w_.active[k]);
-  kernels::mat_t_vec(w_.J, n, n, w_.g, y);
+  S* y = w_.z;   // J' grad
+  S* w1 = w_.r;  // R^-T rhs
+  kernels::mat_t_vec(w_.J, n, n, grad, y);
   if (!forward_substitute(rhs, w1)) return false;
-  S* x = w_.x;
   S* coef = w_.t;  // [w1; -y2]
   for (int k = 0; k < q; ++k) coef[k] = w1[k];
   for (int j = q; j < n; ++j) coef[j] = -y[j];
   kernels::mat_vec(w_.J, n, n, coef, x);
   for (int k = 0; k < q; ++k) w1[k] += y[k];
-  return back_substitute(w1, w_.mult);
+  return back_substitute(w1, u);
+}
+
+template <typename S>
+bool GoldfarbIdnani<S>::solve_active_subproblem() {
+  for (int k = 0; k < st_.q; ++k) w_.rhs[k] = rhs_of(w_.active[k]);
+  return solve_eqp(w_.g, w_.rhs, w_.x, w_.mult);
+}
+
+// One step of iterative refinement on the final active set: the residuals of the equality-
+// constrained problem, r_d = Hs x + g - N u and r_p = N'x - b, are fed back through the same
+// factorisation (min 1/2 e'Hs e + r_d'e s.t. N'e = -r_p), which recovers the digits lost to
+// cond(H) (the cond 1e8 case of the tests).
+template <typename S>
+bool GoldfarbIdnani<S>::refine() {
+  const int n = n_;
+  const int q = st_.q;
+  S* rd = w_.e;
+  S* rp = w_.e + n;
+  S* dx = w_.e + 2 * n;
+  S* du = w_.e + 3 * n;
+  // rd = Hs x (lower triangle stored) + g.
+  kernels::copy(w_.g, rd, n);
+  const S* Hs = w_.Hs;
+  for (int j = 0; j < n; ++j) {
+    const S* col = Hs + j * n;
+    rd[j] += col[j] * w_.x[j];
+    if (j + 1 < n) {
+      kernels::axpy(w_.x[j], col + j + 1, rd + j + 1, n - j - 1);
+      rd[j] += kernels::dot(col + j + 1, w_.x + j + 1, n - j - 1);
+    }
+  }
+  for (int k = 0; k < q; ++k) {
+    const std::int32_t c = w_.active[k];
+    const S u = w_.mult[k];
+    if (code::kind(c) == code::kBound) {
+      rd[code::index(c)] -= sign_of(c) * u;
+    } else {
+      kernels::axpy(-sign_of(c) * u, row_ptr(c), rd, n);
+    }
+    rp[k] = rhs_of(c) - value_of(c);  // = -(N'x - b)
+  }
+  if (!solve_eqp(rd, rp, dx, du)) return false;
+  for (int i = 0; i < n; ++i) w_.x[i] += dx[i];
+  for (int k = 0; k < q; ++k) w_.mult[k] += du[k];
+  return true;
 }
 
 template <typename S>
@@ -633,6 +677,9 @@ QpStatus GoldfarbIdnani<S>::run(std::uint8_t change, SolutionView<S>& out, Info&
   info.iterations = iterations_;
   info.active_constraints = st_.q;
   if (st != QpStatus::kOptimal) return info.status = st;
+  for (int k = 0; k < set_.refinement_steps; ++k)
+    if (!refine()) return info.status = QpStatus::kNumericalFailure;
+  if (set_.refinement_steps > 0) compute_slacks();
   for (int i = 0; i < n; ++i)
     if (!T::is_usable(w_.x[i])) return info.status = QpStatus::kNumericalFailure;
   for (int k = 0; k < st_.q; ++k)

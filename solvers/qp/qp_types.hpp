@@ -74,14 +74,16 @@ struct Settings {
   bool equilibrate = true;        ///< column scaling by diag(H)^-1/2, then unit 2-norm rows
   bool warm_start = false;        ///< start from the previous successful solve's active set
   bool compute_residuals = false; ///< fill Info's KKT residuals (costs one H x and one C' z)
+  int refinement_steps = 1;       ///< iterative refinement steps on the final active set (0..3)
 
   /// kOk when every field is in range (max_iterations >= 1, tolerances in (0, 1),
-  /// regularization >= 0 and finite), kInvalidInput otherwise.
+  /// regularization >= 0 and finite, refinement_steps in 0..3), kInvalidInput otherwise.
   Status validate() const {
     const bool tol_ok = primal_tolerance > 0.0 && primal_tolerance < 1.0 && dependence_tolerance > 0.0 &&
                         dependence_tolerance < 1.0 && pd_tolerance > 0.0 && pd_tolerance < 1.0;
     const bool reg_ok = regularization >= 0.0 && regularization < 1e30;  // false for NaN too
-    return (max_iterations >= 1 && tol_ok && reg_ok) ? Status::kOk : Status::kInvalidInput;
+    const bool ref_ok = refinement_steps >= 0 && refinement_steps <= 3;
+    return (max_iterations >= 1 && tol_ok && reg_ok && ref_ok) ? Status::kOk : Status::kInvalidInput;
   }
 };
 

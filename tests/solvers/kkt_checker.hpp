@@ -8,7 +8,7 @@
 
 #include "solvers/qp/qp_types.hpp"
 
-namespace cocarry::qp::testing {
+namespace cocarry::qp::qptest {
 
 struct KktResiduals {
   double stationarity = 0;     ///< ||H x + g + A'y + C'z + w||_inf
@@ -59,4 +59,4 @@ KktResiduals check_kkt(const P& p, const Sol& s) {
   return r;
 }
 
-}  // namespace cocarry::qp::testing
+}  // namespace cocarry::qp::qptest

@@ -60,8 +60,8 @@ void cold_sweep(benchmark::State& state, std::uint64_t seed0, int n, int neq, in
   for (auto _ : state) {
     Stats s;
     for (int i = 0; i < kProblems; ++i) {
-      const testing::GeneratedQp q = testing::generate_qp(seed0 + static_cast<std::uint64_t>(i), n, neq, m);
-      testing::load_into(q, *problem);
+      const qptest::GeneratedQp q = qptest::generate_qp(seed0 + static_cast<std::uint64_t>(i), n, neq, m);
+      qptest::load_into(q, *problem);
       double best = 1e30;
       Info info;
       for (int r = 0; r < kRepeats; ++r) {
@@ -92,9 +92,9 @@ void BM_MpcWarmDrift(benchmark::State& state) {
   auto ws = std::make_unique<MpcWs>();
   auto saved = std::make_unique<MpcWs>();
   auto sol = std::make_unique<MpcSol>();
-  const testing::GeneratedQp q = testing::generate_qp(100000, 40, 0, 96);
+  const qptest::GeneratedQp q = qptest::generate_qp(100000, 40, 0, 96);
   for (auto _ : state) {
-    testing::load_into(q, *problem);
+    qptest::load_into(q, *problem);
     Settings settings;
     settings.warm_start = true;
     Info info;
@@ -129,7 +129,7 @@ void BM_MpcColdOne(benchmark::State& state) {
   auto problem = std::make_unique<MpcQp>();
   auto ws = std::make_unique<MpcWs>();
   auto sol = std::make_unique<MpcSol>();
-  testing::load_into(testing::generate_qp(100000, 40, 0, 96), *problem);
+  qptest::load_into(qptest::generate_qp(100000, 40, 0, 96), *problem);
   Settings settings;
   Info info;
   for (auto _ : state) {

@@ -13,7 +13,7 @@
 
 #include <Eigen/Dense>
 
-namespace cocarry::qp::testing {
+namespace cocarry::qp::qptest {
 
 struct GeneratedQp {
   int n = 0, neq = 0, m = 0;
@@ -79,4 +79,4 @@ bool load_into(const GeneratedQp& q, P& p) {
   return true;
 }
 
-}  // namespace cocarry::qp::testing
+}  // namespace cocarry::qp::qptest
