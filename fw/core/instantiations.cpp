@@ -4,6 +4,8 @@
 // (e.g. Cortex-R5, no __int128) show up in the core library's own build.
 #include "fw/core/fixed_matrix.hpp"
 #include "fw/core/fixed_point.hpp"
+#include "fw/core/perf_counter.hpp"
+#include "fw/core/spsc_ring.hpp"
 #include "fw/core/static_vector.hpp"
 #include "fw/core/time.hpp"
 #include "fw/core/status.hpp"
@@ -30,4 +32,8 @@ Status fixed_capacity_smoke(FixedCapacityMatrix<double, 6, 6>& m, FixedCapacityV
 
 namespace cocarry::core {
 template class BasicTickCounter<5000000, 20>;
+}  // namespace cocarry::core
+
+namespace cocarry::core {
+template class SpscRing<std::uint64_t, 64>;
 }  // namespace cocarry::core
