@@ -14,6 +14,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+#include <cmath>
 
 #include "fw/core/status.hpp"
 #include "fw/model/data.hpp"

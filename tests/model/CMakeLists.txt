@@ -28,3 +28,11 @@ endif()
 if(TARGET cocarry_alloc_guard)
   cocarry_add_test(test_model_no_alloc SOURCES test_model_no_alloc.cpp DEPS cocarry_model cocarry_alloc_guard)
 endif()
+
+# The run-time CLI.
+if(TARGET cocarry-model)
+  cocarry_add_test(test_model_cli SOURCES test_model_cli.cpp DEPS cocarry_model yaml-cpp LABELS host)
+  add_dependencies(test_model_cli cocarry-model)
+  target_compile_definitions(test_model_cli PRIVATE COCARRY_MODEL_CLI="$<TARGET_FILE:cocarry-model>"
+    COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots" COCARRY_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endif()
