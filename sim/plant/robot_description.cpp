@@ -21,7 +21,7 @@ Eigen::Isometry3d to_iso(const urdf::Pose& p) {
 // urdfdom keeps joints in a name-sorted map: the model order is the file's document order.
 std::vector<std::string> joint_document_order(const std::string& text) {
   std::vector<std::string> names;
-  static const std::regex re("<joint[^>]*\\bname\\s*=\\s*\"([^\"]+)\"");
+  static const std::regex re("<joint[^>]*\\bname\\s*=\\s*[\"']([^\"']+)[\"']");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
     names.push_back((*it)[1].str());
   return names;
@@ -148,6 +148,8 @@ bool load_robot_description(const std::string& urdf_path, const LoadOptions& opt
     }
     pending.swap(next);
   }
+  for (const auto& [jn, j] : model->joints_)
+    if (!owner.count(j->child_link_name)) pending.push_back(jn);
   if (!pending.empty()) {
     error = "joint '" + pending.front() + "' is not connected to the root link '" + root->name + "'";
     return false;

@@ -4,12 +4,12 @@ name: pull_150N
 duration: 10.0
 robot:
   posture:
-    R_SHOULDER_P: -0.5
-    L_SHOULDER_P: -0.5
+    R_SHOULDER_P: 0.0
+    L_SHOULDER_P: 0.0
     R_SHOULDER_R: 0.0
     L_SHOULDER_R: 0.0
-    R_ELBOW_P: -1.1
-    L_ELBOW_P: -1.1
+    R_ELBOW_P: -1.57
+    L_ELBOW_P: -1.57
 object:
   kind: box
   mass: 5.0
