@@ -1,6 +1,6 @@
 # boards/sil: the SIL board (JVRC-1 table, plant port, lockstep link) is firmware-clean;
 # the UDP transport needs sockets and builds only where there is an OS.
-cocarry_firmware_library(cocarry_sil SOURCES lockstep_link.cpp sil_board.cpp DEPS cocarry_hrp4)
+cocarry_firmware_library(cocarry_sil SOURCES sil_board.cpp DEPS cocarry_hrp4)
 if(COCARRY_IS_NOT_BARE_METAL)
   cocarry_host_library(cocarry_sil_udp SOURCES udp_link.cpp DEPS cocarry_sil)
 endif()

@@ -11,6 +11,8 @@
 //
 // Tests may reach into the two queues (to_plant(), to_controller()) to drop, corrupt, duplicate
 // or delay frames.
+// Header-only on purpose: with no out-of-line virtual function, the vtables (and, in RTTI builds
+// such as the sanitizer tests, the typeinfo) are emitted where the link is constructed.
 #include <cstddef>
 #include <cstdint>
 
@@ -49,7 +51,19 @@ class LockstepLink {
     Status send(const std::uint8_t* f, std::size_t n) override { return l_.to_plant_.push(f, n); }
     Status flush() override { return Status::kOk; }
     std::size_t receive(std::uint8_t* buf, std::size_t cap) override { return l_.to_controller_.pop(buf, cap); }
-    Status wait_next_frame(hal::Nanoseconds& start, std::uint32_t& missed) override;
+    Status wait_next_frame(hal::Nanoseconds& start, std::uint32_t& missed) override {
+      // Frames whose start already passed (advance() moved time on) count as missed.
+      while (l_.now_ > l_.next_frame_) {
+        l_.next_frame_ += hal::kFramePeriod;
+        ++l_.missed_;
+      }
+      l_.now_ = l_.next_frame_;
+      l_.next_frame_ += hal::kFramePeriod;
+      if (l_.step_ != nullptr) l_.step_(l_.step_ctx_);
+      start = l_.now_;
+      missed = l_.missed_;
+      return Status::kOk;
+    }
     hal::Nanoseconds now() const override { return l_.now_; }
 
    private:

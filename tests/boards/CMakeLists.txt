@@ -53,9 +53,15 @@ if(COCARRY_IS_HOST)
     # instrumentation (a prebuilt library would leave libFuzzer blind).
     set(_b ${PROJECT_SOURCE_DIR}/boards)
     add_executable(fuzz_boards_decoders fuzz_decoders.cpp ${_b}/hal/validate.cpp ${_b}/hrp4/bus/frames.cpp
-      ${_b}/hrp4/bus/bus_board.cpp ${_b}/hrp4/bus/device_side.cpp ${_b}/sil/lockstep_link.cpp)
+      ${_b}/hrp4/bus/bus_board.cpp ${_b}/hrp4/bus/device_side.cpp)
     target_compile_options(fuzz_boards_decoders PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
     target_link_options(fuzz_boards_decoders PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(fuzz_boards_decoders PRIVATE cocarry_build_flags cocarry::eigen)
   endif()
+endif()
+
+# Instruction-count probe for callgrind (see the file's header); built with the benchmarks.
+if(COCARRY_BUILD_BENCHMARKS)
+  add_executable(boards_cycle_cost cycle_cost.cpp)
+  target_link_libraries(boards_cycle_cost PRIVATE cocarry_sil)
 endif()
