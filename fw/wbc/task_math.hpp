@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "fw/core/spatial/rotation.hpp"
+
 namespace cocarry::wbc {
 
 /// Which part of a frame a task servoes.
@@ -16,8 +18,7 @@ enum class FrameTaskMode : std::uint8_t { kPose6D = 0, kPosition, kOrientation }
 template <typename S>
 Eigen::Matrix<S, 3, 1> orientation_error(const Eigen::Matrix<S, 3, 3>& R_des, const Eigen::Matrix<S, 3, 3>& R) {
   const Eigen::Matrix<S, 3, 3> Re = R_des * R.transpose();
-  const Eigen::AngleAxis<S> aa(Re);
-  return aa.axis() * aa.angle();
+  return core::so3_log<S>(Re);
 }
 
 /// Desired task acceleration of eq. 40: K (e_des - e) + B (edot_des - edot) + eddot_des.
