@@ -28,6 +28,7 @@ function(cocarry_firmware_library name)
     target_compile_options(${name} PRIVATE ${COCARRY_FIRMWARE_WARNINGS}
       $<$<COMPILE_LANGUAGE:CXX>:${COCARRY_FIRMWARE_CXX_FLAGS}>)
     target_link_libraries(${name} PUBLIC cocarry_build_flags cocarry::eigen ${ARG_DEPS})
+    set_property(GLOBAL APPEND PROPERTY COCARRY_BAREMETAL_LIBS ${name})
   else()
     add_library(${name} INTERFACE)
     target_link_libraries(${name} INTERFACE cocarry_build_flags cocarry::eigen ${ARG_DEPS})
@@ -70,3 +71,5 @@ function(cocarry_add_benchmark name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE cocarry_build_flags cocarry::eigen ${ARG_DEPS} benchmark::benchmark)
 endfunction()
+
+include(CocarryBaremetal)

@@ -1,5 +1,8 @@
 # Bare-metal build for a Cortex-R5 safety core (arm-none-eabi 12, newlib-nano).
-# No OS, no exceptions, no RTTI, no heap: malloc/free are wrapped to a trap (toolchain/baremetal).
+# No OS, no exceptions, no RTTI, no heap. The allocator is wrapped (--wrap) and no __wrap_*
+# function exists anywhere: a reference to malloc/free/calloc/realloc, or to newlib's reentrant
+# _malloc_r & co. (what libstdc++'s operator new and newlib's stdio call), is a LINK error
+# ("undefined reference to `__wrap_malloc'"). See toolchain/baremetal and docs/build.md.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
 set(CMAKE_C_COMPILER arm-none-eabi-gcc)
@@ -8,7 +11,7 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 set(_r5_flags "-mcpu=cortex-r5 -marm -mfpu=vfpv3-d16 -mfloat-abi=hard -ffunction-sections -fdata-sections")
 set(CMAKE_C_FLAGS_INIT "${_r5_flags}")
 set(CMAKE_CXX_FLAGS_INIT "${_r5_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics")
-set(CMAKE_EXE_LINKER_FLAGS_INIT "-specs=nano.specs -specs=nosys.specs -Wl,--gc-sections -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc")
+set(CMAKE_EXE_LINKER_FLAGS_INIT "-specs=nano.specs -specs=nosys.specs -Wl,--gc-sections -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc,--wrap=_malloc_r,--wrap=_free_r,--wrap=_calloc_r,--wrap=_realloc_r")
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)

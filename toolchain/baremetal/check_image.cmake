@@ -1,0 +1,31 @@
+# cmake -DNM=<nm> -DIMAGE=<elf> -P check_image.cmake
+# Second line of defence after the link itself: the linked image must contain no allocator, no
+# sbrk and no C++ exception runtime (a symbol defined under one of these names means some code
+# path found a way around the --wrap heap trap).
+execute_process(COMMAND ${NM} --defined-only ${IMAGE} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${IMAGE}")
+endif()
+set(bad "")
+foreach(name malloc free calloc realloc _malloc_r _free_r _calloc_r _realloc_r _sbrk _sbrk_r
+             __cxa_allocate_exception __cxa_throw _Znwj _Znaj)
+  if(syms MATCHES "[ \t][A-Za-z][ \t]${name}\n")
+    list(APPEND bad ${name})
+  endif()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "cocarry heap trap: ${IMAGE} defines ${bad}: see its .map file for who pulled them in")
+endif()
+message(STATUS "cocarry heap trap: no allocator, sbrk or exception runtime in ${IMAGE}")
+
+# Size report: the image (ROM = text + data, RAM = data + bss incl. 64 KiB stack), then what
+# each firmware library contributes (text/data/bss summed over its objects, before linking).
+execute_process(COMMAND ${SIZE} ${IMAGE} OUTPUT_VARIABLE image_size)
+message("cocarry cortex-r5 link-test image size (arm-none-eabi-size):\n${image_size}")
+string(REPLACE "|" ";" LIBS "${LIBS}")
+foreach(lib ${LIBS})
+  execute_process(COMMAND ${SIZE} -t ${lib} OUTPUT_VARIABLE lib_size)
+  string(REGEX MATCH "[^\n]*\\(TOTALS\\)" totals "${lib_size}")
+  get_filename_component(name ${lib} NAME)
+  message("  ${totals}  <- ${name}")
+endforeach()
