@@ -73,3 +73,4 @@ function(cocarry_add_benchmark name)
 endfunction()
 
 include(CocarryBaremetal)
+include(CocarryFirmwareGate)

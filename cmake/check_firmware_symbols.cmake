@@ -1,0 +1,36 @@
+# cmake -DNM=<nm> -DLIBS=<a|b|...> -P check_firmware_symbols.cmake  (see CocarryFirmwareGate.cmake)
+set(forbidden
+  malloc calloc realloc free posix_memalign aligned_alloc memalign
+  _Znwm _Znam _Znwj _Znaj _ZnwmRKSt9nothrow_t _ZnamRKSt9nothrow_t _ZnwmSt11align_val_t _ZnamSt11align_val_t
+  _ZdlPv _ZdaPv _ZdlPvm _ZdaPvm _ZdlPvj _ZdaPvj _ZdlPvSt11align_val_t _ZdlPvmSt11align_val_t
+  __cxa_allocate_exception __cxa_throw __cxa_rethrow __cxa_begin_catch _Unwind_Resume)
+string(REPLACE "|" ";" LIBS "${LIBS}")
+set(failures 0)
+foreach(lib ${LIBS})
+  execute_process(COMMAND ${NM} --undefined-only -A ${lib} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(SEND_ERROR "nm failed on ${lib}")
+    math(EXPR failures "${failures} + 1")
+    continue()
+  endif()
+  string(REPLACE "\n" ";" lines "${out}")
+  foreach(line ${lines})
+    # "<archive>:<object>:                 U <symbol>"
+    if(line MATCHES "^(.*):[ \t]+U[ \t]+([^ \t]+)$")
+      set(where "${CMAKE_MATCH_1}")
+      set(sym "${CMAKE_MATCH_2}")
+      list(FIND forbidden "${sym}" idx)
+      if(NOT idx EQUAL -1)
+        get_filename_component(where "${where}" NAME)
+        message("heap/exception reference: ${where} needs ${sym}")
+        math(EXPR failures "${failures} + 1")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH LIBS n)
+if(failures GREATER 0)
+  message(FATAL_ERROR "firmware heap gate: ${failures} forbidden reference(s) in ${n} firmware libraries "
+                      "(no heap / exceptions in fw/, solvers/, boards/: see docs/build.md)")
+endif()
+message("firmware heap gate: ${n} firmware libraries, no allocator / operator new / exception references")
