@@ -43,6 +43,8 @@ std::unique_ptr<Plant> Plant::create(const RobotDescription& desc, const PlantSe
 
   if (!build_multibody(desc, settings.build, p->robot_, error)) return nullptr;
   p->robot_.add_to(w);
+  p->limit_active_.assign(p->robot_.limits.size(), true);
+  if (settings.limit_activation_margin >= 0) p->update_limits();
 
   std::vector<double> vmax;
   for (int i = 1; i <= desc.num_joints(); ++i) {
@@ -86,6 +88,8 @@ std::unique_ptr<Plant> Plant::create(const RobotDescription& desc, const PlantSe
 Plant::~Plant() {
   for (auto& a : attachments_)
     if (a.c) world_->removeMultiBodyConstraint(a.c.get());
+  for (std::size_t i = 0; i < robot_.limits.size(); ++i)
+    if (!limit_active_[i]) world_->addMultiBodyConstraint(robot_.limits[i].get());  // remove_from_world removes all
   robot_.remove_from_world();
   if (world_ && ground_) world_->removeRigidBody(ground_.get());
 }
@@ -168,7 +172,22 @@ bool Plant::attached(int id) const {
   return id >= 0 && id < static_cast<int>(attachments_.size()) && attachments_[static_cast<std::size_t>(id)].c != nullptr;
 }
 
+void Plant::update_limits() {
+  const double m = settings_.limit_activation_margin;
+  for (std::size_t i = 0; i < robot_.limits.size(); ++i) {
+    btMultiBodyJointLimitConstraint* c = robot_.limits[i].get();
+    const int link = c->getLinkA();
+    const BodyDesc& d = desc_.bodies[static_cast<std::size_t>(link + 1)];
+    const double q = robot_.body->getJointPos(link);
+    const bool near = q < d.lower + m || q > d.upper - m;
+    if (near && !limit_active_[i]) world_->addMultiBodyConstraint(c);
+    if (!near && limit_active_[i]) world_->removeMultiBodyConstraint(c);
+    limit_active_[i] = near;
+  }
+}
+
 void Plant::step() {
+  if (settings_.limit_activation_margin >= 0) update_limits();
   btMultiBody& mb = *robot_.body;
   const int n = num_joints();
   for (int i = 0; i < n; ++i) {

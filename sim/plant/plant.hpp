@@ -39,6 +39,10 @@ struct PlantSettings {
   double contact_erp = 0.2;           ///< contact error reduction (FACTS.md: 0.1-0.2)
   int plane_multipoint_iterations = 3;  ///< setPlaneConvexMultipointIterations (all foot corners at once)
   double ground_friction = 1.0;
+  /// Joint limit constraints: < 0 keeps all 32 in the solver every step; >= 0 adds a joint's
+  /// btMultiBodyJointLimitConstraint only while it is within this margin [rad] of a limit (same
+  /// physics away from the limits, far fewer solver rows).
+  double limit_activation_margin = 0.1;
   BuildOptions build = jvrc1_build_options();
   ServoSettings servo;
   NoiseSettings noise;
@@ -137,6 +141,8 @@ class Plant {
     Eigen::Isometry3d frame_in_com = Eigen::Isometry3d::Identity();  ///< weld frame in robot link's Bullet frame
   };
   std::vector<Attachment> attachments_;
+  std::vector<bool> limit_active_;
+  void update_limits();
 };
 
 }  // namespace cocarry::sim

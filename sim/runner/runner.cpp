@@ -5,6 +5,7 @@
 #include <ostream>
 #include <sstream>
 #include <thread>
+#include <ctime>
 
 namespace cocarry::sim {
 namespace {
@@ -40,6 +41,9 @@ std::string RunSummary::to_json() const {
   json_num(o, "wall_time_s", wall_time);
   json_num(o, "real_time_factor", real_time_factor);
   json_num(o, "us_per_plant_step", us_per_plant_step);
+  json_num(o, "cpu_time_s", cpu_time);
+  json_num(o, "cpu_real_time_factor", cpu_real_time_factor);
+  json_num(o, "cpu_us_per_plant_step", cpu_us_per_plant_step);
   o << "  \"fell\": " << (fell ? "true" : "false") << ",\n";
   json_num(o, "max_foot_drift_mm", max_foot_drift_mm);
   json_num(o, "robot_weight_N", weight);
@@ -332,6 +336,12 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   double ankle_acc = 0, wrist_acc = 0, hf_acc[3] = {0, 0, 0};
   long window = 0;
   const auto wall0 = std::chrono::steady_clock::now();
+  auto cpu_now = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  const double cpu0 = cpu_now();
   auto last_progress = 0.0;
   for (long k = 0; k < ticks; ++k) {
     tick();
@@ -354,17 +364,21 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
       last_progress = t;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       char buf[128];
-      std::snprintf(buf, sizeof buf, "[%s] t = %6.2f / %.2f s   real-time factor %5.1fx\n", sc_.name.c_str(), t, sc_.duration,
-                    wall > 0 ? t / wall : 0.0);
+      const double cpu = cpu_now() - cpu0;
+      std::snprintf(buf, sizeof buf, "[%s] t = %6.2f / %.2f s   real-time factor %5.1fx (CPU %5.1fx)\n", sc_.name.c_str(), t,
+                    sc_.duration, wall > 0 ? t / wall : 0.0, cpu > 0 ? t / cpu : 0.0);
       *options.progress << buf << std::flush;
     }
   }
   sum.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  sum.cpu_time = cpu_now() - cpu0;
   sum.duration = p.time();
   sum.ticks = ticks;
   sum.plant_steps = ticks * kStepsPerTick;
   sum.real_time_factor = sum.wall_time > 0 ? sum.duration / sum.wall_time : 0;
   sum.us_per_plant_step = 1e6 * sum.wall_time / static_cast<double>(std::max(1L, sum.plant_steps));
+  sum.cpu_real_time_factor = sum.cpu_time > 0 ? sum.duration / sum.cpu_time : 0;
+  sum.cpu_us_per_plant_step = 1e6 * sum.cpu_time / static_cast<double>(std::max(1L, sum.plant_steps));
   if (window > 0) {
     sum.ankle_fz_sum = ankle_acc / static_cast<double>(window);
     sum.wrist_fz_sum = wrist_acc / static_cast<double>(window);

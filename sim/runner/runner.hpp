@@ -41,6 +41,9 @@ struct RunSummary {
   double wall_time = 0;           ///< [s]
   double real_time_factor = 0;    ///< simulated / wall
   double us_per_plant_step = 0;   ///< wall [us] per 1 ms plant step (incl. runner and board)
+  double cpu_time = 0;            ///< [s] CPU time of the simulating thread (robust on a loaded machine)
+  double cpu_real_time_factor = 0;  ///< simulated / CPU time
+  double cpu_us_per_plant_step = 0;
   bool fell = false;
   double max_foot_drift_mm = 0;   ///< max over both feet of |p(t) - p(0)|
   double weight = 0;              ///< robot weight m g [N]

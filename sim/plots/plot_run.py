@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""Turns a cocarry-sil run (DIR/log.csv) into PNG plots.
+
+    /usr/bin/python3 sim/plots/plot_run.py DIR [--out PLOTDIR]   (Debian python3 + python3-matplotlib)
+
+Writes base_com.png (base and CoM trajectory), feet_ft.png (ankle F/T, sum vs weight),
+wrist_ft.png (wrist F/T), human.png (partner force and hand/object motion) and joints.png.
+Needs only python3-matplotlib (Debian).
+"""
+import argparse
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def load(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], rows[1:]
+    cols = {name: [float(r[i]) for r in data] for i, name in enumerate(header)}
+    return cols
+
+
+def save(fig, out, name):
+    path = os.path.join(out, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print("wrote", path)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run_dir", help="folder written by cocarry-sil run ... --out DIR")
+    ap.add_argument("--out", help="where to write the PNGs (default: RUN_DIR/plots)")
+    a = ap.parse_args()
+    log = os.path.join(a.run_dir, "log.csv")
+    if not os.path.exists(log):
+        sys.exit("plot_run.py: no log.csv in " + a.run_dir)
+    out = a.out or os.path.join(a.run_dir, "plots")
+    os.makedirs(out, exist_ok=True)
+    c = load(log)
+    t = c["t"]
+
+    fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    for i, k in enumerate("xyz"):
+        ax[i].plot(t, c["base_" + k], label="base " + k)
+        ax[i].plot(t, c["com_" + k], label="CoM " + k)
+        ax[i].set_ylabel("[m]")
+        ax[i].legend(loc="best")
+    ax[2].set_xlabel("t [s]")
+    ax[0].set_title("base and centre of mass")
+    save(fig, out, "base_com.png")
+
+    fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    ax[0].plot(t, c["ft_rfoot_fz"], label="right ankle fz")
+    ax[0].plot(t, c["ft_lfoot_fz"], label="left ankle fz")
+    ax[0].plot(t, c["ankle_fz_world"], label="sum (world z)")
+    ax[0].set_ylabel("[N]")
+    ax[0].legend(loc="best")
+    ax[0].set_title("ankle F/T")
+    for s in ("rfoot", "lfoot"):
+        ax[1].plot(t, c["ft_%s_nx" % s], label=s + " nx")
+        ax[1].plot(t, c["ft_%s_ny" % s], label=s + " ny")
+    ax[1].set_ylabel("[N m]")
+    ax[1].set_xlabel("t [s]")
+    ax[1].legend(loc="best")
+    save(fig, out, "feet_ft.png")
+
+    fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for s in ("rhand", "lhand"):
+        for k in ("fx", "fy", "fz"):
+            ax[0].plot(t, c["ft_%s_%s" % (s, k)], label="%s %s" % (s, k))
+    ax[0].plot(t, c["wrist_fz_world"], "k--", label="sum fz (world)")
+    ax[0].set_ylabel("[N]")
+    ax[0].legend(loc="best", fontsize=7, ncol=2)
+    ax[0].set_title("wrist F/T (sensor frames)")
+    for s in ("rhand", "lhand"):
+        for k in ("nx", "ny", "nz"):
+            ax[1].plot(t, c["ft_%s_%s" % (s, k)], label="%s %s" % (s, k))
+    ax[1].set_ylabel("[N m]")
+    ax[1].set_xlabel("t [s]")
+    ax[1].legend(loc="best", fontsize=7, ncol=2)
+    save(fig, out, "wrist_ft.png")
+
+    fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for k in ("fx", "fy", "fz"):
+        ax[0].plot(t, c["human_" + k], label="partner " + k)
+    ax[0].set_ylabel("[N]")
+    ax[0].legend(loc="best")
+    ax[0].set_title("force the partner applies to the object")
+    ax[1].plot(t, c["hand_x"], label="partner hand x")
+    ax[1].plot(t, c["obj_x"], label="object x")
+    ax[1].plot(t, c["human_speed"], label="leader speed [m/s]")
+    ax[1].set_xlabel("t [s]")
+    ax[1].legend(loc="best")
+    save(fig, out, "human.png")
+
+    fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    for name in c:
+        if name.startswith("q_"):
+            ax[0].plot(t, c[name], lw=0.8)
+        if name.startswith("tau_"):
+            ax[1].plot(t, c[name], lw=0.8)
+    ax[0].set_ylabel("q [rad]")
+    ax[0].set_title("joints (32, model order)")
+    ax[1].set_ylabel("tau [N m]")
+    ax[1].set_xlabel("t [s]")
+    save(fig, out, "joints.png")
+
+
+if __name__ == "__main__":
+    main()
