@@ -40,7 +40,7 @@ class GoldfarbIdnani {
       : p_(p), w_(w), st_(*w.state), set_(s), n_(p.n) {
     const S eps = T::epsilon();
     tol_primal_ = max_s(T::from_double(s.primal_tolerance), S(16) * eps);
-    tol_dep_ = max_s(T::from_double(s.dependence_tolerance), S(256) * eps * eps);
+    tol_dep_ = max_s(max_s(T::from_double(s.dependence_tolerance), S(256) * eps * eps), S(16) * T::tiny());
     tol_pd_ = max_s(T::from_double(s.pd_tolerance), S(16) * eps);
     tol_dual_ = tol_primal_;
     tiny_ = T::tiny();
