@@ -256,8 +256,8 @@ Status BusBoard::read(hal::SensorFrame& out) {
 Status BusBoard::convert(const hal::CommandFrame& cmd) {
   Status s = hal::validate_command(cmd, spec_.n_model_joints, limits_);
   if (s != Status::kOk) return s;
-  JointCommandMsg next[kMaxBusJoints];
-  double q_next[kMaxBusJoints];
+  JointCommandMsg* next = scratch_targets_;  // members, not the stack (1.5 KB)
+  double* q_next = scratch_q_;
   for (std::uint16_t i = 0; i < spec_.n_joints; ++i) {
     const JointSpec& j = spec_.joints[i];
     hal::JointCommand c;

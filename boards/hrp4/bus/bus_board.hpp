@@ -75,6 +75,8 @@ class BusBoard {
   ImuState imu_;
   JointCommandMsg targets_[kMaxBusJoints];   ///< last accepted targets, bus order and units
   double q_cmd_[kMaxBusJoints] = {};         ///< the same, [rad] model convention
+  JointCommandMsg scratch_targets_[kMaxBusJoints];  ///< write() builds here, commits if all good
+  double scratch_q_[kMaxBusJoints] = {};
   bool have_targets_ = false;
   std::uint16_t tx_seq_[kMaxBusJoints] = {};
   std::int16_t device_of_address_[256];      ///< 0..n-1 joints, n+k F/T k, n+4 IMU, -1 none
