@@ -3,7 +3,15 @@
 //   valgrind --tool=callgrind --toggle-collect='*measured_read*' --toggle-collect='*measured_write*' \
 //            boards_cycle_cost
 // Build without -march=native (valgrind does not decode AVX-512).
+// `boards_cycle_cost --timing 100000` instead times every read + write with CLOCK_MONOTONIC and
+// prints median / p99 / p99.9 / max (wall clock on this non-RT machine: a figure, not a test).
+#include <time.h>
+
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
 #include <memory>
 
 #include "boards/hrp4/hrp4_board.hpp"
@@ -34,8 +42,16 @@ __attribute__((noinline)) Status measured_write(sil::SilBoard& b, const hal::Com
 
 }  // namespace
 
-int main() {
-  constexpr int kCycles = 100;
+std::int64_t now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+int main(int argc, char** argv) {
+  const bool timing = argc > 2 && std::strcmp(argv[1], "--timing") == 0;
+  const int kCycles = timing ? std::atoi(argv[2]) : 100;
+  std::vector<std::int64_t> read_ns, write_ns, both_ns;
   auto link = std::make_unique<sil::LockstepLink>();
   auto board = std::make_unique<sil::SilBoard>(link->controller_end());
   auto plant = std::make_unique<Plant>(link->plant_end());
@@ -55,9 +71,30 @@ int main() {
   }
   int ok = 0;
   for (int k = 0; k < kCycles; ++k) {
+    const std::int64_t t0 = now_ns();
     ok += measured_write(*board, *c) == Status::kOk ? 1 : 0;
+    const std::int64_t t1 = now_ns();
     board->wait_next_frame();
+    const std::int64_t t2 = now_ns();
     ok += measured_read(*board, *s) == Status::kOk ? 1 : 0;
+    const std::int64_t t3 = now_ns();
+    if (timing) {
+      write_ns.push_back(t1 - t0);
+      read_ns.push_back(t3 - t2);
+      both_ns.push_back(t1 - t0 + t3 - t2);
+    }
+  }
+  if (timing) {
+    auto report = [](const char* name, std::vector<std::int64_t>& v) {
+      std::sort(v.begin(), v.end());
+      auto at = [&](double q) { return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]; };
+      std::printf("%-12s median %6lld ns  p99 %6lld ns  p99.9 %7lld ns  max %8lld ns\n", name,
+                  static_cast<long long>(at(0.5)), static_cast<long long>(at(0.99)),
+                  static_cast<long long>(at(0.999)), static_cast<long long>(v.back()));
+    };
+    report("write", write_ns);
+    report("read", read_ns);
+    report("read+write", both_ns);
   }
   std::printf("%d cycles, %d ok calls (expect %d), frames_ok %u\n", kCycles, ok, 2 * kCycles,
               s->health.frames_ok);
