@@ -93,22 +93,20 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
           break;
         }
       }
-      accumulate(r, st.w_track, qp);
+      accumulate(r, axis == 0 ? st.w_track : st.w_track * st.w_track_lateral, qp);
     }
   }
 
-  // Footsteps (eq. 16): free ones bounded, the others fixed at their nominal value.
+  // Footsteps (eq. 16): bounded; the regulariser pulls them to the nominal step.
   for (int j = 1; j <= kMaxFootsteps; ++j) {
     const PlannedFootstep<S>& f = sc.step[j];
     for (int c = 0; c < 2; ++c) {
       const int i = VarLayout::step(j, c);
       qp.H(i, i) += st.w_footstep;
       qp.g(i) -= st.w_footstep * f.nominal(c);
-      if (f.free) {
-        qp.set_var_range(i, f.lo(c), f.hi(c));
-      } else {
-        qp.set_var_range(i, f.nominal(c), f.nominal(c));
-      }
+      // A footstep no sample refers to is decoupled from every other term: its optimum is its
+      // nominal value exactly, and its bounds stay inactive (no active-set work for it).
+      qp.set_var_range(i, f.lo(c), f.hi(c));
     }
   }
 

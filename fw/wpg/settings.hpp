@@ -66,6 +66,7 @@ struct Settings {
 
   // Weights of eq. 19 / 22 and the footstep regulariser that keeps H positive definite.
   S w_track{S(10.0)};       ///< w_1
+  S w_track_lateral{S(1.0)};  ///< factor on w_1 for the y axis (lateral sway is needed to walk)
   S w_jerk{S(1e-3)};        ///< w_2
   S w_zmp{S(1.0)};          ///< w_3
   S w_wrench_force{S(1e-5)};   ///< w_4 on f^x, f^y
@@ -101,12 +102,15 @@ struct Settings {
     if (m == Mode::kStandard) {
       s.w_track = S(10);
       s.w_zmp = S(1);
+      s.w_track_lateral = S(0.01);
     } else if (m == Mode::kFollower) {
       s.w_track = S(10);
-      s.w_zmp = S(1);
+      s.w_zmp = S(10);
+      s.w_track_lateral = S(0.01);
     } else {
       s.w_track = S(1);
       s.w_zmp = S(10);
+      s.w_track_lateral = S(0.1);
     }
     return s;
   }
@@ -129,7 +133,7 @@ struct Settings {
     const std::int64_t step_us = single_support_us + double_support_us;
     const std::int64_t horizon_us = kHorizon * kSamplePeriodUs;
     if (horizon_us / step_us + 1 > kMaxFootsteps) return false;
-    if (!pos(w_track) || !pos(w_jerk) || !pos(w_zmp) || !pos(w_footstep)) return false;
+    if (!pos(w_track) || !nonneg(w_track_lateral) || !pos(w_jerk) || !pos(w_zmp) || !pos(w_footstep)) return false;
     if (!pos(w_wrench_force) || !pos(w_wrench_torque)) return false;
     for (int a = 0; a < 2; ++a) {
       if (!nonneg(imp_mass[a]) || !nonneg(imp_damping[a]) || !nonneg(imp_stiffness[a])) return false;

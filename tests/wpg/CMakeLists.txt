@@ -15,3 +15,6 @@ if(TARGET cocarry_alloc_guard)
     SOURCES robustness_test.cpp
     DEPS cocarry_wpg cocarry_alloc_guard)
 endif()
+if(TARGET cocarry_alloc_guard)
+  cocarry_add_benchmark(wpg_bench SOURCES wpg_bench.cpp DEPS cocarry_wpg cocarry_alloc_guard)
+endif()

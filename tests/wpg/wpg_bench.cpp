@@ -1,0 +1,68 @@
+// One WPG tick (condensing update + QP assembly + warm-started solve) per mode over a 40-step
+// walk. Reports median / p99 / max [us], QP iterations and heap allocations per tick.
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "fw/core/testing/alloc_guard.hpp"
+#include "fw/wpg/generator.hpp"
+
+namespace w = cocarry::wpg;
+
+namespace {
+
+w::Wpg<double> g_wpg;
+
+void BM_WpgTick(benchmark::State& state) {
+  const w::Mode mode = static_cast<w::Mode>(state.range(0));
+  w::Settings<double> st = w::Settings<double>::for_mode(mode);
+  const std::int64_t walk_us = st.initial_double_support_us + 40 * (st.single_support_us + st.double_support_us);
+  std::vector<double> us;
+  std::vector<int> its;
+  std::uint64_t allocs = 0, ticks = 0;
+  int failures = 0;
+  w::WpgReference<double> ref;
+  std::int64_t t = 0;
+  g_wpg.init(st, {0.0, 0.095, 0.0}, {0.0, -0.095, 0.0}, 0);
+  for (auto _ : state) {
+    if (t > walk_us) {
+      t = 0;
+      g_wpg.init(st, {0.0, 0.095, 0.0}, {0.0, -0.095, 0.0}, 0);
+    }
+    w::WpgInput<double> in;
+    in.now_us = t;
+    in.velocity_ref = Eigen::Vector2d(mode == w::Mode::kFollower ? 0.0 : 0.1, 0.0);
+    in.force = Eigen::Vector3d(mode == w::Mode::kFollower ? 20.0 : 0.0, 0.0, mode == w::Mode::kStandard ? 0.0 : -100.0);
+    cocarry::testing::AllocationCounter counter;
+    const auto a = std::chrono::steady_clock::now();
+    const w::WpgStatus s = g_wpg.plan(in);
+    const auto b = std::chrono::steady_clock::now();
+    allocs += counter.allocations();
+    ++ticks;
+    failures += s != w::WpgStatus::kOk;
+    const double dt = std::chrono::duration<double>(b - a).count();
+    state.SetIterationTime(dt);
+    us.push_back(dt * 1e6);
+    its.push_back(g_wpg.info().qp_iterations);
+    for (int i = 0; i < 20; ++i) g_wpg.sample(t + i * w::kTickUs, ref);  // the 5 ms ticks in between
+    t += w::kSamplePeriodUs;
+  }
+  std::sort(us.begin(), us.end());
+  std::sort(its.begin(), its.end());
+  auto pct = [&](double p) { return us[static_cast<std::size_t>(p * static_cast<double>(us.size() - 1))]; };
+  state.counters["median_us"] = pct(0.5);
+  state.counters["p99_us"] = pct(0.99);
+  state.counters["max_us"] = us.back();
+  state.counters["qp_it_median"] = its[its.size() / 2];
+  state.counters["qp_it_max"] = its.back();
+  state.counters["n"] = g_wpg.info().n;
+  state.counters["allocs_per_tick"] = static_cast<double>(allocs) / static_cast<double>(ticks);
+  state.counters["failures"] = failures;
+}
+
+}  // namespace
+
+BENCHMARK(BM_WpgTick)->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->UseManualTime()->Iterations(321)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();
