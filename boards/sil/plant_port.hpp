@@ -83,6 +83,9 @@ class PlantPort {
 
   const hal::BusHealth& health() const { return device_.health(); }
 
+  /// Emulate the drivers' command watchdog (see hrp4::DeviceSide); 0 = off (default).
+  void set_command_watchdog(std::uint16_t frames) { device_.set_command_watchdog(frames); }
+
  private:
   hrp4::DeviceSide device_;
 };

@@ -11,6 +11,7 @@
 #include "boards/hrp4/bus/convert.hpp"
 #include "boards/hrp4/bus/crc32c.hpp"
 #include "boards/hrp4/hrp4_board.hpp"
+#include "boards/sil/jvrc1_table.hpp"
 
 namespace cocarry::hrp4 {
 namespace {
@@ -301,6 +302,55 @@ TEST_F(Hrp4BoardTest, ServoOffAndFreeModeAreReported) {
   EXPECT_EQ(s.joints[0].power, hal::PowerState::kOff);
   EXPECT_EQ(s.joints[0].mode, hal::ControlMode::kFree);
   EXPECT_FALSE(rig->cmd[bus_index("R_HAND_J0")].servo_on);  // held joints follow power
+}
+
+TEST_F(Hrp4BoardTest, DriverWatchdogTripsWhenTheControllerStopsWriting) {
+  rig->device.set_command_watchdog(3);  // > 3 silent frames (15 ms) trip the drivers
+  settle();
+  EXPECT_EQ(rig->board.read(s), Status::kOk);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(rig->cycle(s), Status::kOk);  // 3 silent frames: tolerated
+  EXPECT_TRUE(rig->cmd[0].servo_on);
+  EXPECT_EQ(rig->cycle(s), Status::kFault);  // the 4th trips every driver
+  EXPECT_FALSE(rig->cmd[0].servo_on);
+  EXPECT_EQ(s.joints[0].alarms, hal::alarm::kCommandTimeout);
+  EXPECT_EQ(s.joints[0].servo, hal::ServoState::kFault);
+  settle();  // commands again, but the alarm is latched
+  EXPECT_EQ(rig->board.read(s), Status::kFault);
+  EXPECT_FALSE(rig->cmd[0].servo_on);
+  c.clear_alarms = true;
+  settle();
+  c.clear_alarms = false;
+  settle();
+  EXPECT_EQ(rig->board.read(s), Status::kOk);
+  EXPECT_TRUE(rig->cmd[0].servo_on);
+  EXPECT_EQ(s.joints[0].servo, hal::ServoState::kOn);
+}
+
+/// Firmware-style code written once against the Board concept (no knowledge of the board type).
+template <class Board>
+double hold_and_read_knee(Board& board, hal::CommandFrame& cmd, hal::SensorFrame& sensed, int knee) {
+  static_assert(hal::is_board_v<Board>, "a Board");
+  for (int k = 0; k < 3; ++k) {
+    board.write(cmd);
+    board.wait_next_frame();
+    board.read(sensed);
+  }
+  return sensed.joints[knee].q;
+}
+
+TEST(BoardConcept, TheSameFirmwareCodeRunsOnHrp4AndSil) {
+  static_assert(hal::is_board_v<Hrp4Board> && hal::is_board_v<BusBoard>, "boards satisfy the concept");
+  auto hrp4 = std::make_unique<BoardRig>(kHrp4Board);
+  auto jvrc = std::make_unique<BoardRig>(sil::kJvrc1Board);
+  auto s = std::make_unique<hal::SensorFrame>();
+  hal::CommandFrame c4 = mid_range_command(kHrp4Board);
+  hal::CommandFrame cj = mid_range_command(sil::kJvrc1Board);
+  c4.joints[3].q_ref = 1.0;  // HRP-4 model 3 = R_KNEE_P
+  cj.joints[3].q_ref = 1.0;  // JVRC-1 model 3 = R_KNEE
+  EXPECT_NEAR(hold_and_read_knee(hrp4->board, c4, *s, 3), 1.0, 1e-5);
+  EXPECT_EQ(s->n_joints, 30);
+  EXPECT_NEAR(hold_and_read_knee(jvrc->board, cj, *s, 3), 1.0, 1e-5);
+  EXPECT_EQ(s->n_joints, 32);
 }
 
 }  // namespace

@@ -67,6 +67,9 @@ Status DeviceSide::ingest(const std::uint8_t* data, std::size_t n, DeviceJointCo
   c.fresh = true;
   c.received = true;
   rx_seq_last_[k] = m.seq;
+  silent_frames_[k] = 0;
+  if (c.clear_alarms) watchdog_tripped_[k] = false;
+  if (watchdog_tripped_[k]) c.servo_on = false;  // a tripped driver stays off until cleared
   servo_on_[k] = c.servo_on && c.power_on;
   power_on_[k] = c.power_on;
   mode_bits_[k] = static_cast<std::uint8_t>((m.flags & cmd_flag::kModeMask) >> cmd_flag::kModeShift);
@@ -87,6 +90,16 @@ Status DeviceSide::receive_commands(DeviceJointCommand* out, std::uint16_t n, st
       ++frames;
     } else {
       corrupt = true;
+    }
+  }
+  // Driver command watchdog (off when watchdog_frames_ == 0): too many cycles without a command
+  // latch the kCommandTimeout alarm and switch the servo off, as a real driver does.
+  for (std::uint16_t i = 0; i < n; ++i) {
+    if (out[i].fresh || !out[i].received || watchdog_frames_ == 0 || watchdog_tripped_[i]) continue;
+    if (++silent_frames_[i] > watchdog_frames_) {
+      watchdog_tripped_[i] = true;
+      out[i].servo_on = false;
+      servo_on_[i] = false;
     }
   }
   if (corrupt) return Status::kCorrupt;
@@ -119,7 +132,8 @@ Status DeviceSide::send_sensors(const DeviceSensors& in) {
     JointStatusMsg m;
     m.address = j.address;
     m.seq = tx_seq_[i]++;
-    m.alarms = static_cast<std::uint16_t>(s.alarms & hal::alarm::kAll);
+    m.alarms = static_cast<std::uint16_t>((s.alarms | (watchdog_tripped_[i] ? hal::alarm::kCommandTimeout : 0u)) &
+                                          hal::alarm::kAll);
     m.cmd_seq = rx_seq_last_[i];
     // Current and temperature clip like a real driver's measurements; angles never do.
     const double amps = j.torque_constant > 0.0
@@ -133,7 +147,7 @@ Status DeviceSide::send_sensors(const DeviceSensors& in) {
       continue;
     }
     // The emulated driver echoes the last command it applied; a latched alarm means fault.
-    const std::uint8_t servo = s.alarms != 0u ? 2u : (servo_on_[i] ? 1u : 0u);
+    const std::uint8_t servo = m.alarms != 0u ? 2u : (servo_on_[i] ? 1u : 0u);
     m.state = static_cast<std::uint8_t>(servo | (power_on_[i] ? status_flag::kPowerOn : 0u) |
                                         static_cast<std::uint8_t>(mode_bits_[i] << status_flag::kModeShift));
     emit(encode(m, buf, sizeof buf));

@@ -58,6 +58,11 @@ class DeviceSide {
 
   const hal::BusHealth& health() const { return health_; }
 
+  /// Driver command watchdog: after more than `frames` receive_commands() calls without a command
+  /// for a joint, its driver latches hal::alarm::kCommandTimeout and reports/forces servo off
+  /// until a command with clear_alarms arrives. 0 (the default) disables it.
+  void set_command_watchdog(std::uint16_t frames) { watchdog_frames_ = frames; }
+
  private:
   Status ingest(const std::uint8_t* data, std::size_t n, DeviceJointCommand* out);
 
@@ -69,6 +74,9 @@ class DeviceSide {
   bool servo_on_[kMaxBusJoints] = {};
   bool power_on_[kMaxBusJoints] = {};
   std::uint8_t mode_bits_[kMaxBusJoints] = {};
+  std::uint16_t silent_frames_[kMaxBusJoints] = {};
+  bool watchdog_tripped_[kMaxBusJoints] = {};
+  std::uint16_t watchdog_frames_ = 0;
   std::uint16_t tx_seq_[kMaxBusJoints + hal::kNumForceSensors + 1] = {};
   std::int16_t joint_of_address_[256];
 };
