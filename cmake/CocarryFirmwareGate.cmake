@@ -4,17 +4,35 @@
 # new/delete or the exception runtime. It catches e.g. Eigen's GEMM path for a fixed-size
 # product (FACTS.md), std::vector, a throwing std:: helper. The bare-metal build enforces the
 # same at link time (toolchain/baremetal).
-function(cocarry_add_firmware_symbol_gate)
+
+# cocarry_firmware_rule_libs(<out-var>): the static libraries registered in
+# COCARRY_BAREMETAL_LIBS that the firmware rules bind (COMMON.md: fw/ except fw/comm, solvers/,
+# boards/hal, boards/hrp4). Host-side libraries built with cocarry_firmware_library for its
+# flags (boards/sil, fw/comm) are left out.
+function(cocarry_firmware_rule_libs out)
   get_property(libs GLOBAL PROPERTY COCARRY_BAREMETAL_LIBS)
   list(REMOVE_DUPLICATES libs)
+  set(result "")
+  foreach(lib ${libs})
+    if(NOT TARGET ${lib})
+      continue()
+    endif()
+    get_target_property(type ${lib} TYPE)
+    get_target_property(dir ${lib} SOURCE_DIR)
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${dir})
+    if(type STREQUAL "STATIC_LIBRARY" AND rel MATCHES "^(fw|solvers|boards/hal|boards/hrp4)(/|$)"
+       AND NOT rel MATCHES "^fw/comm(/|$)")
+      list(APPEND result ${lib})
+    endif()
+  endforeach()
+  set(${out} ${result} PARENT_SCOPE)
+endfunction()
+
+function(cocarry_add_firmware_symbol_gate)
+  cocarry_firmware_rule_libs(libs)
   set(files "")
   foreach(lib ${libs})
-    if(TARGET ${lib})
-      get_target_property(type ${lib} TYPE)
-      if(type STREQUAL "STATIC_LIBRARY")
-        list(APPEND files "$<TARGET_FILE:${lib}>")
-      endif()
-    endif()
+    list(APPEND files "$<TARGET_FILE:${lib}>")
   endforeach()
   if(NOT files)
     return()

@@ -54,14 +54,16 @@ TEST(AllocGuard, CountsMallocCallocReallocFree) {
   AllocationCounter counter;
   void* m = std::malloc(32);
   escape(m);
+  const std::uintptr_t m_address = reinterpret_cast<std::uintptr_t>(m);
   void* c = std::calloc(4, 8);
   escape(c);
-  void* r = std::realloc(m, 4096);  // may move: counted as an allocation
+  void* r = std::realloc(m, 4096);  // an allocation, and a deallocation of m if the block moved
   escape(r);
+  const bool moved = reinterpret_cast<std::uintptr_t>(r) != m_address;
   std::free(r);
   std::free(c);
   EXPECT_EQ(counter.allocations(), 3u);
-  EXPECT_EQ(counter.deallocations(), 2u);
+  EXPECT_EQ(counter.deallocations(), moved ? 3u : 2u);
 }
 
 TEST(AllocGuard, FreeOfNullIsNotADeallocation) {

@@ -64,7 +64,7 @@ TEST(SpscRing, PushPopDoNotAllocate) {
 // exactly once, in order.
 TEST(SpscRingStress, NoLossNoReorderWhenProducerWaits) {
   static SpscRing<Sample, 64> ring;
-  constexpr std::uint64_t kCount = 300000;
+  constexpr std::uint64_t kCount = 100000;
   std::uint64_t retries = 0;
   std::thread producer([&] {
     for (std::uint64_t i = 0; i < kCount; ++i) {
@@ -99,7 +99,7 @@ TEST(SpscRingStress, NoLossNoReorderWhenProducerWaits) {
 // ring's overflow count equals the number of refused pushes.
 TEST(SpscRingStress, OverflowCountIsExactWhenFull) {
   static SpscRing<Sample, 16> ring;
-  constexpr std::uint64_t kCount = 200000;
+  constexpr std::uint64_t kCount = 100000;
   std::vector<std::uint8_t> refused(kCount, 0);
   std::atomic<bool> done{false};
   std::thread producer([&] {

@@ -25,18 +25,10 @@ add_custom_command(TARGET cocarry_r5_linktest POST_BUILD
 
 # Deferred to the end of the top-level CMakeLists (every component has registered by then).
 function(cocarry_link_baremetal_image)
-  get_property(libs GLOBAL PROPERTY COCARRY_BAREMETAL_LIBS)
-  list(REMOVE_DUPLICATES libs)
-  set(linked "")
+  cocarry_firmware_rule_libs(linked)  # cmake/CocarryFirmwareGate.cmake
   set(files "")
-  foreach(lib ${libs})
-    if(TARGET ${lib})
-      get_target_property(type ${lib} TYPE)
-      if(type STREQUAL "STATIC_LIBRARY")
-        list(APPEND linked ${lib})
-        list(APPEND files "$<TARGET_FILE:${lib}>")
-      endif()
-    endif()
+  foreach(lib ${linked})
+    list(APPEND files "$<TARGET_FILE:${lib}>")
   endforeach()
   message(STATUS "cocarry bare-metal link test links: ${linked}")
   target_link_libraries(cocarry_r5_linktest PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${linked}>")

@@ -60,15 +60,20 @@ void* calloc(std::size_t n, std::size_t size) {
   if (p != nullptr) count_allocation(n * size);
   return p;
 }
-// realloc(p, n) may move: always a counted allocation (realloc(p, 0) is a free).
+// realloc(p, n) is always a counted allocation, plus a deallocation when the block moved (as
+// the ASan hooks see it); realloc(p, 0) is a free.
 void* realloc(void* old, std::size_t size) {
   if (old != nullptr && size == 0) {
     count_deallocation();
     __libc_free(old);
     return nullptr;
   }
+  const std::uintptr_t old_address = reinterpret_cast<std::uintptr_t>(old);
   void* p = __libc_realloc(old, size);
-  if (p != nullptr) count_allocation(size);
+  if (p != nullptr) {
+    count_allocation(size);
+    if (old != nullptr && reinterpret_cast<std::uintptr_t>(p) != old_address) count_deallocation();
+  }
   return p;
 }
 void free(void* p) {
