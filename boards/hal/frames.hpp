@@ -44,6 +44,7 @@ struct SensorFrame {
   ImuSample imu;
   BusHealth health;
   bool all_valid = false;              ///< every joint, F/T and IMU sample is valid
+  bool held_joints_ok = false;         ///< every joint the board holds (fingers) is valid, no alarm
 };
 
 struct CommandFrame {

@@ -130,6 +130,9 @@ TEST_F(Hrp4BoardTest, LostFramesAreCountedAndStaleDataFlagged) {
   EXPECT_FALSE(s.joints[19].valid);
   EXPECT_FALSE(s.all_valid);
   EXPECT_EQ(s.health.stale_events, 1u);
+  const std::uint16_t elbow = bus_index("R_ELBOW_P");
+  EXPECT_EQ(rig->board.device_counters(elbow).stale_events, 1u);  // and it says which device
+  EXPECT_EQ(rig->board.device_counters(static_cast<std::uint16_t>(elbow + 1)).stale_events, 0u);
   EXPECT_TRUE(s.joints[18].valid);  // neighbours unaffected
   rig->tamper = nullptr;
   ASSERT_EQ(rig->board.write(c), Status::kOk);
@@ -165,6 +168,7 @@ TEST_F(Hrp4BoardTest, CorruptShortDuplicateAndUnknownFramesAreCountedAndDropped)
   rig->board.write(c);
   rig->cycle(s);
   EXPECT_EQ(s.health.crc_errors - h0.crc_errors, 1u);
+  EXPECT_EQ(rig->board.device_counters(bus_index("R_HIP_Y")).rejected, 1u);
   EXPECT_NEAR(s.joints[0].q, before.q, 1e-15);  // previous value kept
 
   // direct ingestion of damaged frames
@@ -243,6 +247,16 @@ TEST_F(Hrp4BoardTest, AlarmsReportFault) {
   EXPECT_EQ(s.joints[10].alarms, hal::alarm::kOverTemperature);
   EXPECT_EQ(s.joints[10].servo, hal::ServoState::kFault);
   EXPECT_TRUE(s.joints[10].valid);  // the reading itself is fine
+}
+
+TEST_F(Hrp4BoardTest, HeldJointTroubleIsFlaggedApartFromTheModelJoints) {
+  settle();
+  EXPECT_TRUE(s.held_joints_ok);
+  rig->state[bus_index("L_HAND_J1")].alarms = hal::alarm::kOverCurrent;
+  rig->board.write(c);
+  EXPECT_EQ(rig->cycle(s), Status::kOk);  // the model's joints are all fine
+  EXPECT_TRUE(s.all_valid);
+  EXPECT_FALSE(s.held_joints_ok);
 }
 
 TEST_F(Hrp4BoardTest, RejectedCommandKeepsTheLastGoodTargetsOnTheBus) {

@@ -37,6 +37,11 @@ BusBoard::BusBoard(const BoardSpec& spec, BusPort& port, const hal::CommandLimit
   device_of_address_[spec_.imu.address] = static_cast<std::int16_t>(spec_.n_joints + hal::kNumForceSensors);
 }
 
+const DeviceCounters& BusBoard::device_counters(std::uint16_t device) const {
+  const std::uint16_t last = static_cast<std::uint16_t>(spec_.n_joints + hal::kNumForceSensors);
+  return dev_[device <= last ? device : last];
+}
+
 Status BusBoard::wait_next_frame() {
   const Status s = port_.wait_next_frame(frame_start_, missed_frames_);
   if (s == Status::kOk) ++frame_counter_;
@@ -86,15 +91,18 @@ Status BusBoard::ingest_joint(const std::uint8_t* data, std::size_t n, std::uint
   const DecodeStatus d = decode(data, n, m);
   if (d != DecodeStatus::kOk) {
     count(d);
+    ++dev_[i].rejected;
     return Status::kCorrupt;
   }
   JointState& js = joints_[i];
   std::uint32_t lost = 0;
   if (check_sequence(js.stream, m.seq, lost) == SeqVerdict::kDuplicate) {
     ++health_.duplicates;
+    ++dev_[i].duplicates;
     return Status::kCorrupt;
   }
   health_.frames_lost += lost;
+  dev_[i].frames_lost += lost;
   const JointSpec& j = spec_.joints[i];
   const double q = counts_to_rad(j, m.position);
   const double qdot = counts_to_rad_s(j, m.velocity);
@@ -103,6 +111,7 @@ Status BusBoard::ingest_joint(const std::uint8_t* data, std::size_t n, std::uint
       !(std::fabs(qdot) <= kVelocityMargin * j.max_velocity) ||
       !(temperature >= kMinTemperature && temperature <= kMaxTemperature)) {
     ++health_.range_errors;
+    ++dev_[i].range_errors;
     js.sample.valid = false;  // previous values kept, flagged until the next good frame
     return Status::kOutOfRange;
   }
@@ -121,6 +130,7 @@ Status BusBoard::ingest_joint(const std::uint8_t* data, std::size_t n, std::uint
   s.valid = true;
   mark_fresh(js.stream, s.stamp);
   ++health_.frames_ok;
+  ++dev_[i].frames_ok;
   return Status::kOk;
 }
 
@@ -129,15 +139,18 @@ Status BusBoard::ingest_ft(const std::uint8_t* data, std::size_t n, std::uint8_t
   const DecodeStatus d = decode(data, n, m);
   if (d != DecodeStatus::kOk) {
     count(d);
+    ++dev_[spec_.n_joints + k].rejected;
     return Status::kCorrupt;
   }
   ForceState& fs = ft_[k];
   std::uint32_t lost = 0;
   if (check_sequence(fs.stream, m.seq, lost) == SeqVerdict::kDuplicate) {
     ++health_.duplicates;
+    ++dev_[spec_.n_joints + k].duplicates;
     return Status::kCorrupt;
   }
   health_.frames_lost += lost;
+  dev_[spec_.n_joints + k].frames_lost += lost;
   const ForceSensorSpec& f = spec_.ft[k];
   double w[6];
   for (int c = 0; c < 6; ++c) {
@@ -145,6 +158,7 @@ Status BusBoard::ingest_ft(const std::uint8_t* data, std::size_t n, std::uint8_t
     w[c] = static_cast<double>(m.raw[c]) * (force ? f.force_lsb : f.torque_lsb);
     if (!(std::fabs(w[c]) <= kSensorMargin * (force ? f.force_range : f.torque_range))) {
       ++health_.range_errors;
+      ++dev_[spec_.n_joints + k].range_errors;
       fs.sample.valid = false;
       return Status::kOutOfRange;
     }
@@ -157,6 +171,7 @@ Status BusBoard::ingest_ft(const std::uint8_t* data, std::size_t n, std::uint8_t
   s.valid = !fs.fault;
   mark_fresh(fs.stream, s.stamp);
   ++health_.frames_ok;
+  ++dev_[spec_.n_joints + k].frames_ok;
   return Status::kOk;
 }
 
@@ -165,14 +180,17 @@ Status BusBoard::ingest_imu(const std::uint8_t* data, std::size_t n) {
   const DecodeStatus d = decode(data, n, m);
   if (d != DecodeStatus::kOk) {
     count(d);
+    ++dev_[spec_.n_joints + hal::kNumForceSensors].rejected;
     return Status::kCorrupt;
   }
   std::uint32_t lost = 0;
   if (check_sequence(imu_.stream, m.seq, lost) == SeqVerdict::kDuplicate) {
     ++health_.duplicates;
+    ++dev_[spec_.n_joints + hal::kNumForceSensors].duplicates;
     return Status::kCorrupt;
   }
   health_.frames_lost += lost;
+  dev_[spec_.n_joints + hal::kNumForceSensors].frames_lost += lost;
   const ImuSpec& spec = spec_.imu;
   double g[3];
   double a[3];
@@ -181,6 +199,7 @@ Status BusBoard::ingest_imu(const std::uint8_t* data, std::size_t n) {
     a[c] = static_cast<double>(m.accel[c]) * spec.accel_lsb;
     if (!(std::fabs(g[c]) <= spec.gyro_range) || !(std::fabs(a[c]) <= spec.accel_range)) {
       ++health_.range_errors;
+      ++dev_[spec_.n_joints + hal::kNumForceSensors].range_errors;
       imu_.sample.valid = false;
       return Status::kOutOfRange;
     }
@@ -195,6 +214,7 @@ Status BusBoard::ingest_imu(const std::uint8_t* data, std::size_t n) {
   s.valid = !imu_.fault;
   mark_fresh(imu_.stream, s.stamp);
   ++health_.frames_ok;
+  ++dev_[spec_.n_joints + hal::kNumForceSensors].frames_ok;
   return Status::kOk;
 }
 
@@ -212,29 +232,42 @@ Status BusBoard::read(hal::SensorFrame& out) {
   bool any_received = false;
   bool all_valid = true;
   bool fault = false;
+  bool held_ok = true;
 
   for (std::uint16_t i = 0; i < spec_.n_joints; ++i) {
     JointState& js = joints_[i];
-    if (update_staleness(js.stream, now, timeout)) ++health_.stale_events;
+    if (update_staleness(js.stream, now, timeout)) {
+      ++health_.stale_events;
+      ++dev_[i].stale_events;
+    }
     if (js.stream.stale) js.sample.valid = false;
     js.sample.q_cmd = q_cmd_[i];
     any_received = any_received || js.stream.ever_fresh;
     const std::int16_t m = spec_.joints[i].model_index;
-    if (m == kHeldByBoard) continue;  // held joints are the board's business, not the model's
+    if (m == kHeldByBoard) {  // held joints are the board's business, not the model's
+      held_ok = held_ok && js.sample.valid && js.sample.alarms == 0u && js.sample.servo != hal::ServoState::kFault;
+      continue;
+    }
     all_valid = all_valid && js.sample.valid;
     fault = fault || js.sample.alarms != 0u || js.sample.servo == hal::ServoState::kFault;
     out.joints[m] = js.sample;
   }
   for (std::uint8_t k = 0; k < hal::kNumForceSensors; ++k) {
     ForceState& fs = ft_[k];
-    if (update_staleness(fs.stream, now, timeout)) ++health_.stale_events;
+    if (update_staleness(fs.stream, now, timeout)) {
+      ++health_.stale_events;
+      ++dev_[spec_.n_joints + k].stale_events;
+    }
     if (fs.stream.stale) fs.sample.valid = false;
     any_received = any_received || fs.stream.ever_fresh;
     all_valid = all_valid && fs.sample.valid;
     fault = fault || fs.fault;
     out.ft[k] = fs.sample;
   }
-  if (update_staleness(imu_.stream, now, timeout)) ++health_.stale_events;
+  if (update_staleness(imu_.stream, now, timeout)) {
+    ++health_.stale_events;
+    ++dev_[spec_.n_joints + hal::kNumForceSensors].stale_events;
+  }
   if (imu_.stream.stale) imu_.sample.valid = false;
   any_received = any_received || imu_.stream.ever_fresh;
   all_valid = all_valid && imu_.sample.valid;
@@ -247,6 +280,7 @@ Status BusBoard::read(hal::SensorFrame& out) {
   out.cycle.missed_frames = missed_frames_;
   out.health = health_;
   out.all_valid = all_valid;
+  out.held_joints_ok = held_ok;
   if (!any_received) return Status::kNotReady;
   if (!all_valid) return Status::kStale;
   if (fault) return Status::kFault;

@@ -15,6 +15,16 @@
 
 namespace cocarry::hrp4 {
 
+/// Per-device counters (the bus-wide ones are in hal::BusHealth): which device is in trouble.
+struct DeviceCounters {
+  std::uint32_t frames_ok = 0;
+  std::uint32_t rejected = 0;      ///< length / header / CRC failures of frames carrying its address
+  std::uint32_t duplicates = 0;
+  std::uint32_t frames_lost = 0;
+  std::uint32_t range_errors = 0;
+  std::uint32_t stale_events = 0;
+};
+
 class BusBoard {
  public:
   /// spec must satisfy check_board_spec (static_assert'ed next to every table).
@@ -41,6 +51,8 @@ class BusBoard {
   std::uint32_t missed_frames() const { return missed_frames_; }
   std::uint16_t model_joint_count() const { return spec_.n_model_joints; }
   const hal::BusHealth& health() const { return health_; }
+  /// Device index: bus joint 0..n_joints-1, then the 4 F/T sensors, then the IMU (clamped).
+  const DeviceCounters& device_counters(std::uint16_t device) const;
   const BoardSpec& spec() const { return spec_; }
 
  private:
@@ -70,6 +82,7 @@ class BusBoard {
   BusPort& port_;
   hal::CommandLimits limits_;
   hal::BusHealth health_;
+  DeviceCounters dev_[kMaxBusJoints + hal::kNumForceSensors + 1];
   JointState joints_[kMaxBusJoints];
   ForceState ft_[hal::kNumForceSensors];
   ImuState imu_;
