@@ -18,3 +18,6 @@ endif()
 if(TARGET cocarry_alloc_guard)
   cocarry_add_benchmark(wpg_bench SOURCES wpg_bench.cpp DEPS cocarry_wpg cocarry_alloc_guard)
 endif()
+cocarry_add_test(wpg_scalar_predictor_test
+  SOURCES scalar_predictor_test.cpp
+  DEPS cocarry_wpg)

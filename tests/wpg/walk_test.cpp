@@ -28,6 +28,24 @@ double mean_velocity(const wt::WalkLog& log, double t0, double t1) {
   return (b->ref.com_pos.x() - a->ref.com_pos.x()) / (static_cast<double>(b->ref.stamp_us - a->ref.stamp_us) * 1e-6);
 }
 
+// Minimum ZMP margin at the MPC samples (where eq. 13 is imposed) and at every 5 ms sample.
+struct Margins {
+  double at_mpc_samples = 1.0;
+  double everywhere = 1.0;
+};
+Margins margins(const wt::WalkLog& log) {
+  Margins m;
+  for (const auto& s : log.samples) {
+    m.everywhere = std::min(m.everywhere, s.zmp_margin);
+    if (s.ref.stamp_us % w::kSamplePeriodUs == 0) m.at_mpc_samples = std::min(m.at_mpc_samples, s.zmp_margin);
+  }
+  return m;
+}
+
+// Eq. 13 holds at the MPC samples; in between, the constant-jerk interpolation may overshoot the
+// box by a fraction of a millimetre (the margins are 10-20 mm).
+constexpr double kBetweenSamplesTolerance = 2e-4;
+
 }  // namespace
 
 TEST(WpgWalk, StandardWalkKeepsZmpInsideAndTracksVelocity) {
@@ -41,9 +59,35 @@ TEST(WpgWalk, StandardWalkKeepsZmpInsideAndTracksVelocity) {
     int failures = 0;
     for (const auto& p : log.plans) failures += p.status != w::WpgStatus::kOk;
     EXPECT_EQ(failures, 0) << w::to_string(mode);
-    double min_margin = 1.0;
-    for (const auto& s : log.samples) min_margin = std::min(min_margin, s.zmp_margin);
-    EXPECT_GE(min_margin, -1e-6) << w::to_string(mode);
+    const Margins mg = margins(log);
+    const double min_margin = mg.everywhere;
+    EXPECT_GE(mg.at_mpc_samples, -1e-9) << w::to_string(mode);
+    EXPECT_GE(mg.everywhere, -kBetweenSamplesTolerance) << w::to_string(mode);
+    // Footsteps alternate and respect their bounds (eq. 15) in the preceding foot's frame.
+    int steps = 0;
+    for (std::size_t i = 1; i < log.samples.size(); ++i) {
+      const auto& a = log.samples[i - 1].ref;
+      const auto& b = log.samples[i].ref;
+      const bool left_moved = a.left_foot.x != b.left_foot.x || a.left_foot.y != b.left_foot.y;
+      const bool right_moved = a.right_foot.x != b.right_foot.x || a.right_foot.y != b.right_foot.y;
+      EXPECT_FALSE(left_moved && right_moved);
+      if (!left_moved && !right_moved) continue;
+      ++steps;
+      const w::FootPose<double>& moved = left_moved ? b.left_foot : b.right_foot;
+      const w::FootPose<double>& ref_foot = left_moved ? b.right_foot : b.left_foot;
+      const double c = std::cos(ref_foot.yaw), sn = std::sin(ref_foot.yaw);
+      const double dx = moved.x - ref_foot.x, dy = moved.y - ref_foot.y;
+      const double lx = c * dx + sn * dy, ly = -sn * dx + c * dy;
+      const double side = left_moved ? 1.0 : -1.0;
+      EXPECT_GE(lx, sc.settings.step_x_min - 1e-9);
+      EXPECT_LE(lx, sc.settings.step_x_max + 1e-9);
+      EXPECT_GE(side * ly, sc.settings.step_y_min - 1e-9);
+      EXPECT_LE(side * ly, sc.settings.step_y_max + 1e-9);
+      static bool last_left = false;
+      if (steps > 1) EXPECT_NE(last_left, left_moved) << "feet must alternate";
+      last_left = left_moved;
+    }
+    EXPECT_EQ(steps, 24);  // (20 s - 0.8 s) / 0.8 s landings
     // Mean velocity over whole steps after the start-up (steps start at 0.8 s, period 0.8 s).
     const double v = mean_velocity(log, 4.0, 20.0);
     EXPECT_NEAR(v, 0.1, 0.005) << w::to_string(mode);
@@ -116,9 +160,10 @@ TEST(WpgWalk, FollowerWalksAtForceOverDampingAndStops) {
     if (static_cast<double>(s.ref.stamp_us) * 1e-6 >= 23.0) late = std::max(late, std::abs(s.ref.com_vel.x()));
   }
   EXPECT_LT(late, 0.01);
-  double min_margin = 1.0;
-  for (const auto& s : log.samples) min_margin = std::min(min_margin, s.zmp_margin);
-  EXPECT_GE(min_margin, -1e-4);
+  const Margins mg = margins(log);
+  const double min_margin = mg.everywhere;
+  EXPECT_GE(mg.at_mpc_samples, -1e-9);
+  EXPECT_GE(mg.everywhere, -kBetweenSamplesTolerance);
   std::printf("follower: v = %.4f m/s (f/B = 0.1), |v_x| < 0.01 after %.3f s, late max %.4f, margin %.4f\n", v,
               t_stop - 20.0, late, min_margin);
 }
@@ -141,10 +186,14 @@ TEST(WpgWalk, LeaderWithWrenchUsesBoundedWrenchWhenZmpBinds) {
     ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
     for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
     reach[variant] = log.samples.back().ref.com_pos.x();
-    double min_margin = 1.0;
-    for (const auto& s : log.samples) min_margin = std::min(min_margin, s.zmp_margin);
-    EXPECT_GE(min_margin, -1e-4);
-    EXPECT_LT(min_margin, 1e-4) << "the ZMP constraint must bind in this scenario";
+    const Margins mg = margins(log);
+    EXPECT_GE(mg.at_mpc_samples, -1e-9);
+    EXPECT_GE(mg.everywhere, -kBetweenSamplesTolerance);
+    EXPECT_LT(mg.at_mpc_samples, 1e-4) << "the ZMP must reach the edge of its box";
+    // The ZMP constraint (eq. 14) binds at the final optimum: some row multiplier is non-zero.
+    double zmax = 0;
+    for (int i = 0; i < w::kZmpRows; ++i) zmax = std::max(zmax, std::abs(generator().solution().z(i)));
+    EXPECT_GT(zmax, 1e-6) << "no active ZMP row";
     if (variant == 1) {
       double fmax = 0, nmax = 0;
       const auto& x = generator().solution().x;

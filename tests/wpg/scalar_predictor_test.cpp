@@ -1,0 +1,99 @@
+// Force predictors (Sect. 3.2.1) and the float instantiation of the generator.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "fw/wpg/force_predictor.hpp"
+#include "fw/wpg/generator.hpp"
+
+namespace w = cocarry::wpg;
+using V3 = Eigen::Vector3d;
+
+TEST(WpgPredictor, ConstantRepeatsTheMeasurement) {
+  w::ConstantPredictor<double> p;
+  w::WrenchPrediction<double> out;
+  p.predict(V3(1, 2, -3), V3(0.1, 0.2, 0.3), out);
+  for (int k = 0; k < w::kHorizon; ++k) {
+    EXPECT_EQ(out.force[k], V3(1, 2, -3));
+    EXPECT_EQ(out.torque[k], V3(0.1, 0.2, 0.3));
+  }
+}
+
+TEST(WpgPredictor, LinearExtrapolatesTheLastSlopeOverKMaxSamples) {
+  w::LinearPredictor<double> p(5, 100.0, 10.0);
+  w::WrenchPrediction<double> out;
+  p.predict(V3(10, 0, 0), V3::Zero(), out);  // no history: constant
+  for (int k = 0; k < w::kHorizon; ++k) EXPECT_EQ(out.force[k].x(), 10.0);
+  p.predict(V3(12, -1, 0), V3(0, 1, 0), out);  // slope +2, -1 per sample
+  for (int k = 0; k < w::kHorizon; ++k) {
+    const double steps = std::min(k + 1, 5);
+    EXPECT_DOUBLE_EQ(out.force[k].x(), 12.0 + 2.0 * steps);
+    EXPECT_DOUBLE_EQ(out.force[k].y(), -1.0 - steps);
+    EXPECT_DOUBLE_EQ(out.torque[k].y(), std::min(1.0 + steps, 10.0));  // clamped at 10 N m
+  }
+  p.predict(V3(90, 0, 0), V3::Zero(), out);  // slope 78: clamped to the limit
+  EXPECT_DOUBLE_EQ(out.force[w::kHorizon - 1].x(), 100.0);
+  p.reset();
+  p.predict(V3(5, 0, 0), V3::Zero(), out);
+  EXPECT_EQ(out.force[3].x(), 5.0);
+}
+
+namespace {
+
+/// A custom predictor behind the interface: the push is expected to fade (5 % per sample).
+class StopPredictor final : public w::ForcePredictor<double> {
+ public:
+  void reset() override {}
+  void predict(const V3& f, const V3& n, w::WrenchPrediction<double>& out) override {
+    for (int k = 0; k < w::kHorizon; ++k) {
+      const double fade = std::pow(0.95, k + 1);
+      out.force[k] = V3(f.x() * fade, f.y() * fade, f.z());
+      out.torque[k] = n;
+    }
+  }
+};
+
+template <typename S>
+w::Wpg<S>& generator() {
+  static w::Wpg<S> g;
+  return g;
+}
+
+/// Follower walk of 8 s with a 20 N push; returns the final CoM x.
+template <typename S>
+S follower_walk(w::ForcePredictor<S>* predictor, S* max_dev_vs = nullptr) {
+  w::Wpg<S>& g = generator<S>();
+  g.set_predictor(predictor);
+  const w::Settings<S> st = w::Settings<S>::for_mode(w::Mode::kFollower);
+  EXPECT_EQ(g.init(st, {S(0), S(0.095), S(0)}, {S(0), S(-0.095), S(0)}, 0), w::WpgStatus::kOk);
+  w::WpgReference<S> ref;
+  for (std::int64_t t = 0; t <= 8000000; t += w::kTickUs) {
+    if (t % w::kSamplePeriodUs == 0) {
+      w::WpgInput<S> in;
+      in.now_us = t;
+      in.force = w::Vec3<S>(S(20), S(0), S(0));
+      EXPECT_EQ(g.plan(in), w::WpgStatus::kOk) << t;
+    }
+    g.sample(t, ref);
+  }
+  (void)max_dev_vs;
+  g.set_predictor(nullptr);
+  return ref.com_pos.x();
+}
+
+}  // namespace
+
+TEST(WpgPredictor, CustomPredictorChangesThePlan) {
+  const double x_const = follower_walk<double>(nullptr);
+  StopPredictor stop;
+  const double x_stop = follower_walk<double>(&stop);
+  // Expecting the push to end, the follower walks less far (proactive behaviour).
+  EXPECT_LT(x_stop, x_const - 0.02);
+  EXPECT_GT(x_stop, 0.0);
+}
+
+TEST(WpgFloat, FloatGeneratorAgreesWithDouble) {
+  const double xd = follower_walk<double>(nullptr);
+  const float xf = follower_walk<float>(nullptr);
+  EXPECT_NEAR(static_cast<double>(xf), xd, 5e-3);
+}
