@@ -73,15 +73,38 @@ inline void joint_transform(const Model<S, NB, NF>& m, int b, S qj, Eigen::Matri
   }
 }
 
-/// Poses only: liR, lip, oR, op of every body.
+/// Poses only: liR, lip, oR, op of every body. Revolute joints about +x/+y/+z with an identity
+/// placement rotation (all of JVRC-1's) take a fast path: two columns of the parent rotation mix.
 template <typename S, int NB, int NF, typename Q>
 inline void kinematics_pass(const Model<S, NB, NF>& m, Data<S, NB, NF>& d, const Q& q) {
+  using std::cos;
+  using std::sin;
   d.oR[0] = quaternion_matrix<S>(q[3], q[4], q[5], q[6]);
   d.op[0] = q.template head<3>();
   for (int b = 1; b < m.nbodies; ++b) {
-    joint_transform(m, b, q[6 + b], d.liR[b], d.lip[b]);
     const int p = m.parent[b];
-    d.oR[b].noalias() = d.oR[p] * d.liR[b];
+    const int k = m.axis_code[b];
+    if (m.type[b] == JointType::kRevolute && k >= 0 && m.placement_identity[b]) {
+      const S qj = q[6 + b];
+      const S c = cos(qj), s = sin(qj);
+      // Elementary rotation about axis k: columns i = k+1, j = k+2 (cyclic) rotate in their plane.
+      const int i = (k + 1) % 3, j = (k + 2) % 3;
+      Eigen::Matrix<S, 3, 3>& L = d.liR[b];
+      L.setIdentity();
+      L(i, i) = c;
+      L(j, i) = s;
+      L(i, j) = -s;
+      L(j, j) = c;
+      d.lip[b] = m.placement_p[b];
+      const Eigen::Matrix<S, 3, 3>& P = d.oR[p];
+      Eigen::Matrix<S, 3, 3>& O = d.oR[b];
+      O.col(k) = P.col(k);
+      O.col(i) = c * P.col(i) + s * P.col(j);
+      O.col(j) = c * P.col(j) - s * P.col(i);
+    } else {
+      joint_transform(m, b, q[6 + b], d.liR[b], d.lip[b]);
+      d.oR[b].noalias() = d.oR[p] * d.liR[b];
+    }
     d.op[b].noalias() = d.op[p] + d.oR[p] * d.lip[b];
   }
 }
@@ -342,71 +365,81 @@ const typename Data<S, NB, NF>::Matrix3xNv& com_jacobian(const Model<S, NB, NF>&
   return d.Jcom;
 }
 
-/// Joint-space mass matrix (data.M, full symmetric nv x nv), composite-rigid-body algorithm.
-/// Runs forward_kinematics(q).
+/// Joint-space mass matrix (data.M, full symmetric nv x nv), composite-rigid-body algorithm in
+/// world-aligned axes about the base origin (composites are then plain sums, and M_ij = S_j . F_i
+/// needs no frame change per ancestor). Runs forward_kinematics(q).
 template <typename S, int NB, int NF>
 const typename Data<S, NB, NF>::MatrixNv& crba(const Model<S, NB, NF>& m, Data<S, NB, NF>& d,
                                                const typename Model<S, NB, NF>::ConfigVector& q) {
   using Vec3 = Eigen::Matrix<S, 3, 1>;
   using Mat3 = Eigen::Matrix<S, 3, 3>;
   detail::kinematics_pass(m, d, q);
-  d.M.setZero();  // joints on different branches do not couple
+  // Entries of joints on different branches are structural zeros, set when Data is constructed and
+  // never written here: data.M belongs to crba (copy it before modifying it).
+  const Vec3 o = d.op[0];
   for (int b = 0; b < m.nbodies; ++b) {
-    d.Yc_m[b] = m.mass[b];
-    d.Yc_h[b] = m.first_moment[b];
-    d.Yc_I[b] = m.inertia_origin[b];
-  }
-  for (int b = m.nbodies - 1; b > 0; --b) {
-    // Composite inertia to the parent frame: h' = R h + m p,
-    // I' = R I R^T - [Rh][p] - [p][Rh] - m [p][p].
-    const int p = m.parent[b];
-    const Mat3& R = d.liR[b];
-    const Vec3 hr = R * d.Yc_h[b];
-    const Mat3 P = detail::skew<S>(d.lip[b]);
-    const Mat3 H = detail::skew<S>(hr);
+    // Body inertia moved to world axes (R) and to the base origin (p), with h_r = R h:
+    // h' = h_r + m p,  I' = R I R^T + 2 (h_r.p) 1 - p h_r^T - h_r p^T + m (|p|^2 1 - p p^T).
+    const Mat3& R = d.oR[b];
+    const Vec3 p = d.op[b] - o;
+    const Vec3 hr = R * m.first_moment[b];
     Mat3 RI;
-    RI.noalias() = R * d.Yc_I[b];
-    d.Yc_I[p].noalias() += RI * R.transpose();
-    d.Yc_I[p].noalias() -= H * P + P * H + d.Yc_m[b] * (P * P);
-    d.Yc_h[p] += hr + d.Yc_m[b] * d.lip[b];
-    d.Yc_m[p] += d.Yc_m[b];
+    RI.noalias() = R * m.inertia_origin[b];
+    Mat3 I;
+    I.noalias() = RI * R.transpose();
+    const S mb = m.mass[b];
+    I.noalias() -= p * hr.transpose() + hr * p.transpose() + mb * (p * p.transpose());
+    I.diagonal().array() += S(2) * hr.dot(p) + mb * p.squaredNorm();
+    d.Yc_m[b] = mb;
+    d.Yc_h[b] = hr + mb * p;
+    d.Yc_I[b] = I;
+    // Joint motion column about the base origin, world axes.
+    const Vec3 u = R * m.axis[b];
+    if (m.type[b] == JointType::kRevolute) {
+      d.S_lin[b] = p.cross(u);
+      d.S_ang[b] = u;
+    } else {
+      d.S_lin[b] = u;
+      d.S_ang[b].setZero();
+    }
   }
   for (int b = m.nbodies - 1; b > 0; --b) {
-    // F = Yc S: revolute S = (0, u): (u x h, I u); prismatic S = (u, 0): (m u, h x u).
-    const Vec3& u = m.axis[b];
-    Vec3 f, n;
-    if (m.type[b] == JointType::kRevolute) {
-      f = u.cross(d.Yc_h[b]);
-      n.noalias() = d.Yc_I[b] * u;
-    } else {
-      f = d.Yc_m[b] * u;
-      n = d.Yc_h[b].cross(u);
-    }
-    const int ib = 5 + b;
-    d.M(ib, ib) = m.type[b] == JointType::kRevolute ? u.dot(n) : u.dot(f);
-    int j = b;
-    while (j > 0) {
-      const Vec3 fp = d.liR[j] * f;
-      n = d.liR[j] * n + d.lip[j].cross(fp);
-      f = fp;
-      j = m.parent[j];
-      if (j > 0) {
-        const S mij = m.type[j] == JointType::kRevolute ? m.axis[j].dot(n) : m.axis[j].dot(f);
-        d.M(5 + j, ib) = mij;
-        d.M(ib, 5 + j) = mij;
-      }
-    }
-    d.M.template block<3, 1>(0, ib) = f;
-    d.M.template block<3, 1>(3, ib) = n;
-    d.M.template block<1, 3>(ib, 0) = f.transpose();
-    d.M.template block<1, 3>(ib, 3) = n.transpose();
+    const int p = m.parent[b];
+    d.Yc_m[p] += d.Yc_m[b];
+    d.Yc_h[p] += d.Yc_h[b];
+    d.Yc_I[p] += d.Yc_I[b];
   }
-  // Base block: [[m 1, -[h]], [[h], I]].
-  const Mat3 Hs = detail::skew<S>(d.Yc_h[0]);
+  const Mat3 R0T = d.oR[0].transpose();
+  for (int b = m.nbodies - 1; b > 0; --b) {
+    // F = Yc S, with Y (v, w) = (m v + w x h, I w + h x v).
+    const Vec3& sl = d.S_lin[b];
+    const Vec3& sa = d.S_ang[b];
+    const Vec3 f = d.Yc_m[b] * sl + sa.cross(d.Yc_h[b]);
+    const Vec3 n = d.Yc_I[b] * sa + d.Yc_h[b].cross(sl);
+    const int ib = 5 + b;
+    d.M(ib, ib) = sl.dot(f) + sa.dot(n);
+    for (int j = m.parent[b]; j > 0; j = m.parent[j]) {
+      const S mij = d.S_lin[j].dot(f) + d.S_ang[j].dot(n);
+      d.M(5 + j, ib) = mij;
+      d.M(ib, 5 + j) = mij;
+    }
+    // Base columns: the base twist (base axes) is blockdiag(R0) times the world-aligned one.
+    const Vec3 fb = R0T * f;
+    const Vec3 nb = R0T * n;
+    d.M.template block<3, 1>(0, ib) = fb;
+    d.M.template block<3, 1>(3, ib) = nb;
+    d.M.template block<1, 3>(ib, 0) = fb.transpose();
+    d.M.template block<1, 3>(ib, 3) = nb.transpose();
+  }
+  // Base block: [[m 1, -[h]], [[h], I]] in base axes.
+  const Vec3 h0 = R0T * d.Yc_h[0];
+  const Mat3 Hs = detail::skew<S>(h0);
   d.M.template block<3, 3>(0, 0) = d.Yc_m[0] * Mat3::Identity();
   d.M.template block<3, 3>(0, 3) = -Hs;
   d.M.template block<3, 3>(3, 0) = Hs;
-  d.M.template block<3, 3>(3, 3) = d.Yc_I[0];
+  Mat3 I0;
+  I0.noalias() = R0T * d.Yc_I[0];
+  d.M.template block<3, 3>(3, 3).noalias() = I0 * d.oR[0];
   return d.M;
 }
 

@@ -39,14 +39,17 @@ struct Data {
   Vec3 opf[NF];   ///< [m] frame origin in the world
 
   // Composite and subtree quantities.
-  S Yc_m[NB];     ///< crba: composite mass [kg]
-  Vec3 Yc_h[NB];  ///< crba: composite first moment, body frame [kg m]
-  Mat3 Yc_I[NB];  ///< crba: composite rotational inertia about the body origin [kg m^2]
+  S Yc_m[NB];     ///< crba: composite mass [kg] (subtree of b)
+  Vec3 Yc_h[NB];  ///< crba: composite first moment [kg m], world axes, about the base origin
+  Mat3 Yc_I[NB];  ///< crba: composite rotational inertia [kg m^2]
+  Vec3 S_lin[NB]; ///< crba: joint motion column, linear part (world axes, about the base origin)
+  Vec3 S_ang[NB]; ///< crba: joint motion column, angular part (world axes)
   S sub_mass[NB];    ///< [kg] subtree mass (com, gravity)
   Vec3 sub_moment[NB];  ///< [kg m] subtree sum of m_i * com_i, world frame
 
   // Results.
-  MatrixNv M;      ///< crba: joint-space mass matrix (symmetric, full)
+  MatrixNv M;      ///< crba: joint-space mass matrix (symmetric, full). Read-only for users: crba
+                   ///< never rewrites the structural zeros (set here, at construction)
   TangentVector tau;  ///< rnea
   TangentVector nle;  ///< nonlinear_effects: C(q, v) v + g(q)
   TangentVector g;    ///< gravity_torques
@@ -74,6 +77,8 @@ struct Data {
       Yc_m[b] = S(0);
       Yc_h[b].setZero();
       Yc_I[b].setZero();
+      S_lin[b].setZero();
+      S_ang[b].setZero();
       sub_mass[b] = S(0);
       sub_moment[b].setZero();
     }

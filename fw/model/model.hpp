@@ -34,6 +34,8 @@ struct Model {
 
   int parent[NB] = {};
   JointType type[NB] = {};
+  signed char axis_code[NB] = {};     ///< 0, 1, 2 when the axis is exactly +x, +y, +z, else -1 (fast path)
+  bool placement_identity[NB] = {};   ///< placement_R is exactly the identity (fast path)
   Vec3 axis[NB];
   Mat3 placement_R[NB];  ///< parent_R_joint at q = 0
   Vec3 placement_p[NB];  ///< [m] joint origin in the parent frame
@@ -105,6 +107,8 @@ Status build_model(const RobotTables& t, Model<S, NB, NF>& m) {
   for (int b = 0; b < NB; ++b) {
     if (b >= t.nbodies) {  // unused capacity: inert, never visited
       m.parent[b] = -1;
+      m.axis_code[b] = -1;
+      m.placement_identity[b] = false;
       m.axis[b].setZero();
       m.placement_R[b].setIdentity();
       m.placement_p[b].setZero();
@@ -119,6 +123,12 @@ Status build_model(const RobotTables& t, Model<S, NB, NF>& m) {
     m.axis[b] = detail::vec3_from<S>(r.axis);
     m.placement_R[b] = detail::mat3_from<S>(r.R);
     m.placement_p[b] = detail::vec3_from<S>(r.p);
+    m.axis_code[b] = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (r.axis[k] == 1.0 && r.axis[(k + 1) % 3] == 0.0 && r.axis[(k + 2) % 3] == 0.0)
+        m.axis_code[b] = static_cast<signed char>(k);
+    }
+    m.placement_identity[b] = m.placement_R[b] == Mat3::Identity();
     m.mass[b] = static_cast<S>(r.mass);
     const Vec3 c = detail::vec3_from<S>(r.com);
     m.com_local[b] = c;

@@ -36,3 +36,6 @@ if(TARGET cocarry-model)
   target_compile_definitions(test_model_cli PRIVATE COCARRY_MODEL_CLI="$<TARGET_FILE:cocarry-model>"
     COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots" COCARRY_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 endif()
+
+# Timing (reported in docs/notes/model.md, never asserted) and callgrind instruction counts.
+cocarry_add_benchmark(bench_model SOURCES bench_model.cpp DEPS cocarry_model)
