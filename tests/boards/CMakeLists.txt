@@ -52,7 +52,7 @@ if(COCARRY_IS_HOST)
     # The code under test is compiled into the fuzzer itself so that it carries coverage
     # instrumentation (a prebuilt library would leave libFuzzer blind).
     set(_b ${PROJECT_SOURCE_DIR}/boards)
-    add_executable(fuzz_boards_decoders fuzz_decoders.cpp ${_b}/hal/validate.cpp ${_b}/hrp4/bus/frames.cpp
+    add_executable(fuzz_boards_decoders fuzz_decoders.cpp ${_b}/hrp4/bus/frames.cpp
       ${_b}/hrp4/bus/bus_board.cpp ${_b}/hrp4/bus/device_side.cpp)
     target_compile_options(fuzz_boards_decoders PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
     target_link_options(fuzz_boards_decoders PRIVATE -fsanitize=fuzzer,address,undefined)
