@@ -38,6 +38,16 @@ Wrench fixed_constraint_wrench_on_a(btMultiBodyFixedConstraint& c, const Eigen::
   return w;
 }
 
+Wrench point_constraint_wrench_on_a(btMultiBodyPoint2Point& c, const Eigen::Vector3d& pivot_a, const Eigen::Vector3d& point,
+                                    double dt) {
+  Wrench w;
+  // Bullet's point-to-point rows use the normal -e_i (btMultiBodyPoint2Point.cpp): the force on
+  // A is minus the row impulse (validated by the wrist-load test).
+  for (int i = 0; i < 3; ++i) w.f(i) = -c.getAppliedImpulse(i) / dt;
+  w.n = (pivot_a - point).cross(w.f);
+  return w;
+}
+
 Wrench to_sensor_frame(const Wrench& world, const Eigen::Isometry3d& sensor) {
   Wrench s;
   s.f = sensor.linear().transpose() * world.f;

@@ -4,6 +4,7 @@
 // to the body it sits on, about the sensor origin, in the sensor frame [f; n]. The body's own
 // weight and inertia are not included (an ideal sensor at the contact side; see docs/sim.md).
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -28,6 +29,10 @@ Wrench contact_wrench_on(btCollisionWorld& world, const btMultiBodyLinkCollider*
 /// in the last step: linear rows along world axes at pivot A, angular rows about frame A's axes.
 Wrench fixed_constraint_wrench_on_a(btMultiBodyFixedConstraint& c, const Eigen::Vector3d& pivot_a,
                                     const Eigen::Matrix3d& frame_a_world, const Eigen::Vector3d& point,
+                                    double dt);
+
+/// Same for a btMultiBodyPoint2Point (three linear rows along minus the world axes at pivot A).
+Wrench point_constraint_wrench_on_a(btMultiBodyPoint2Point& c, const Eigen::Vector3d& pivot_a, const Eigen::Vector3d& point,
                                     double dt);
 
 /// Expresses a world wrench about `point` in a frame at `sensor` (same origin).

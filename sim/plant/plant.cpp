@@ -87,7 +87,7 @@ std::unique_ptr<Plant> Plant::create(const RobotDescription& desc, const PlantSe
 
 Plant::~Plant() {
   for (auto& a : attachments_)
-    if (a.c) world_->removeMultiBodyConstraint(a.c.get());
+    if (a.any()) world_->removeMultiBodyConstraint(a.any());
   for (std::size_t i = 0; i < robot_.limits.size(); ++i)
     if (!limit_active_[i]) world_->addMultiBodyConstraint(robot_.limits[i].get());  // remove_from_world removes all
   robot_.remove_from_world();
@@ -142,7 +142,7 @@ Eigen::Vector3d Plant::com() const {
   return c / desc_.total_mass;
 }
 
-int Plant::attach(int body, btMultiBody* other, int other_link, const Eigen::Isometry3d& at_world) {
+int Plant::attach(int body, btMultiBody* other, int other_link, const Eigen::Isometry3d& at_world, bool weld) {
   Attachment a;
   a.body = body;
   const Eigen::Isometry3d Ta = to_eigen(robot_.collider(body)->getWorldTransform());
@@ -150,6 +150,15 @@ int Plant::attach(int body, btMultiBody* other, int other_link, const Eigen::Iso
                                                        : other->getLink(other_link).m_collider->getWorldTransform());
   a.frame_in_com = Ta.inverse() * at_world;
   const Eigen::Isometry3d in_b = Tb.inverse() * at_world;
+  if (!weld) {
+    a.point = std::make_unique<btMultiBodyPoint2Point>(robot_.body.get(), body - 1, other, other_link,
+                                                       to_bt(Eigen::Vector3d(a.frame_in_com.translation())),
+                                                       to_bt(Eigen::Vector3d(in_b.translation())));
+    a.point->setMaxAppliedImpulse(1e4);
+    world_->addMultiBodyConstraint(a.point.get());
+    attachments_.push_back(std::move(a));
+    return static_cast<int>(attachments_.size()) - 1;
+  }
   a.c = std::make_unique<btMultiBodyFixedConstraint>(
       robot_.body.get(), body - 1, other, other_link, to_bt(Eigen::Vector3d(a.frame_in_com.translation())),
       to_bt(Eigen::Vector3d(in_b.translation())), to_bt(Eigen::Matrix3d(a.frame_in_com.linear())),
@@ -163,13 +172,14 @@ int Plant::attach(int body, btMultiBody* other, int other_link, const Eigen::Iso
 void Plant::detach(int id) {
   if (id < 0 || id >= static_cast<int>(attachments_.size())) return;
   auto& a = attachments_[static_cast<std::size_t>(id)];
-  if (!a.c) return;
-  world_->removeMultiBodyConstraint(a.c.get());
+  if (!a.any()) return;
+  world_->removeMultiBodyConstraint(a.any());
   a.c.reset();
+  a.point.reset();
 }
 
 bool Plant::attached(int id) const {
-  return id >= 0 && id < static_cast<int>(attachments_.size()) && attachments_[static_cast<std::size_t>(id)].c != nullptr;
+  return id >= 0 && id < static_cast<int>(attachments_.size()) && attachments_[static_cast<std::size_t>(id)].any() != nullptr;
 }
 
 void Plant::update_limits() {
@@ -221,9 +231,10 @@ void Plant::update_sensors() {
     const Eigen::Isometry3d S = robot_.body_pose(body) * ft_pose_[kk];
     Wrench w = contact_wrench_on(*world_, robot_.collider(body), S.translation(), dt);
     for (const auto& a : attachments_) {
-      if (!a.c || a.body != body) continue;
+      if (!a.any() || a.body != body) continue;
       const Eigen::Isometry3d F = to_eigen(robot_.collider(body)->getWorldTransform()) * a.frame_in_com;
-      const Wrench c = fixed_constraint_wrench_on_a(*a.c, F.translation(), F.linear(), S.translation(), dt);
+      const Wrench c = a.c ? fixed_constraint_wrench_on_a(*a.c, F.translation(), F.linear(), S.translation(), dt)
+                           : point_constraint_wrench_on_a(*a.point, F.translation(), S.translation(), dt);
       w.f += c.f;
       w.n += c.n;
     }

@@ -4,6 +4,7 @@
 // partner plug in through pre-step hooks and grasp attachments.
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
 #include <array>
 #include <cstdint>
@@ -34,7 +35,7 @@ struct NoiseSettings {
 struct PlantSettings {
   double dt = 0.001;                  ///< plant step [s]
   double gravity = 9.81;              ///< [m/s^2] along -z
-  int solver_iterations = 50;
+  int solver_iterations = 20;          ///< docs/sim.md: 20 keeps creep < 0.1 mm at 1.3-1.5x the speed of 50
   double residual_threshold = 0;      ///< solver early exit (m_leastSquaresResidualThreshold); 0 = off
   double contact_erp = 0.2;           ///< contact error reduction (FACTS.md: 0.1-0.2)
   int plane_multipoint_iterations = 3;  ///< setPlaneConvexMultipointIterations (all foot corners at once)
@@ -99,7 +100,9 @@ class Plant {
 
   /// Welds robot body `body` to `other` (link `other_link`, -1 = base) in their current relative
   /// pose, with the weld frame at `at_world` (its origin is the pivot). Returns an attachment id.
-  int attach(int body, btMultiBody* other, int other_link, const Eigen::Isometry3d& at_world);
+  /// `weld` = false makes a point grasp (btMultiBodyPoint2Point: force only, 3 solver rows instead
+  /// of 6; a second hand on an already welded object needs no more).
+  int attach(int body, btMultiBody* other, int other_link, const Eigen::Isometry3d& at_world, bool weld = true);
   void detach(int id);
   bool attached(int id) const;
 
@@ -137,6 +140,8 @@ class Plant {
 
   struct Attachment {
     std::unique_ptr<btMultiBodyFixedConstraint> c;
+    std::unique_ptr<btMultiBodyPoint2Point> point;
+    btMultiBodyConstraint* any() const { return c ? static_cast<btMultiBodyConstraint*>(c.get()) : point.get(); }
     int body = 0;
     Eigen::Isometry3d frame_in_com = Eigen::Isometry3d::Identity();  ///< weld frame in robot link's Bullet frame
   };

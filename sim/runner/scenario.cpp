@@ -180,6 +180,7 @@ void parse_object(Section s, Scenario& sc) {
     }
     sc.grasp_time = g.non_negative("time", 0.0);
     sc.grasp_capture = g.positive("capture_distance", sc.grasp_capture);
+    sc.point_second_hand = g.string("second_hand", "point") == "point";
     g.finish();
   }
   for (const auto& h : sc.grasp_hands)

@@ -7,4 +7,4 @@ robot:
   position: [0.0, 0.0]
   yaw: 0.0
 plant:
-  solver_iterations: 50
+  solver_iterations: 20
