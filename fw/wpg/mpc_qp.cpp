@@ -11,10 +11,12 @@ void accumulate(const SparseRow<S>& r, S w, MpcProblem<S>& qp) {
     const int ia = r.idx[a];
     const S wa = w * r.val[a];
     qp.g(ia) += wa * r.constant;
-    for (int b = 0; b < r.nnz; ++b) {
+    // Each unordered pair once, written to the lower triangle (indices are distinct).
+    for (int b = 0; b < a; ++b) {
       const int ib = r.idx[b];
-      if (ib <= ia) qp.H(ia, ib) += wa * r.val[b];
+      qp.H(ia > ib ? ia : ib, ia > ib ? ib : ia) += wa * r.val[b];
     }
+    qp.H(ia, ia) += wa * r.val[a];
   }
 }
 
