@@ -1,6 +1,7 @@
 #pragma once
 // Parameters of the whole-body controller, read at initialisation (configure()).
 #include <cmath>
+#include <cstdint>
 
 #include <Eigen/Core>
 
@@ -44,6 +45,9 @@ struct WbcSettings {
 
   S friction_coefficient = S(0.5);
   int generators = 4;                 ///< per contact point (<= kMaxGenerators)
+  /// Contact selection (eq. 43 with a selection matrix, Vaillant et al. 2016): bit k constrains
+  /// axis k of [v; w] (world-aligned); 0x3F = all six. A cleared bit releases that DOF.
+  std::uint8_t contact_mask[kFeet] = {0x3F, 0x3F};
   S contact_velocity_damping = S(0);  ///< [1/s] eq. 43 + kd J qdot (0: eq. 43 exactly)
   S hold_velocity_damping = S(0);     ///< [1/s] same for the grasp pairs
   S guard_force = S(15);              ///< [N] squeeze: a grasp point stops above this force
@@ -64,7 +68,8 @@ struct WbcSettings {
                      w_object >= S(0) && w_posture >= S(0) && w_lambda > S(0) && w_regularisation >= S(0) &&
                      friction_coefficient > S(0) && guard_force > S(0) && failure_damping >= S(0) &&
                      torque_limit_scale > S(0) && contact_velocity_damping >= S(0) && hold_velocity_damping >= S(0);
-    const bool counts = generators >= 3 && generators <= kMaxGenerators && n_grasp >= 0 &&
+    const bool masks = contact_mask[0] <= 0x3F && contact_mask[1] <= 0x3F;
+    const bool counts = masks && generators >= 3 && generators <= kMaxGenerators && n_grasp >= 0 &&
                         n_grasp <= kMaxGraspPoints && (n_grasp == 0 || (object_anchor >= 0 && object_anchor < n_grasp));
     const TaskGains<S> all[] = {com, torso, swing, grasp, object, posture};
     bool gains = true;

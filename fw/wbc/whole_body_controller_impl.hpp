@@ -294,9 +294,11 @@ void WholeBodyController<S, NB, NF>::build_constraints(const SubtaskConfig& cfg)
     const int slot = foot == 0 ? kSlotLeft : kSlotRight;
     Vec6 vel;
     vel.noalias() = J_[slot].leftCols(nv_).lazyProduct(v_.head(nv_));
-    for (int k = 0; k < 6; ++k, ++r) {
+    for (int k = 0; k < 6; ++k) {
+      if ((settings_.contact_mask[foot] & (1u << k)) == 0) continue;  // released by the selection
       for (int c = 0; c < nv_; ++c) qp_.A(r, c) = J_[slot](k, c);
       qp_.b(r) = -bias_[slot](k) - settings_.contact_velocity_damping * vel(k);
+      ++r;
     }
   }
   // Grasp hold (Sect. 4.3.5): p''_gr,i - p''_gr,i+1 = 0 for the n - 1 consecutive pairs.
@@ -415,7 +417,10 @@ const typename WholeBodyController<S, NB, NF>::Output& WholeBodyController<S, NB
   build_contact_map(cfg);
 
   int neq = 6;
-  for (int foot = 0; foot < kFeet; ++foot) neq += cfg.contact[foot] ? 6 : 0;
+  for (int foot = 0; foot < kFeet; ++foot) {
+    if (!cfg.contact[foot]) continue;
+    for (int k = 0; k < 6; ++k) neq += static_cast<int>((settings_.contact_mask[foot] >> k) & 1u);
+  }
   if (cfg.hold && settings_.n_grasp > 1) neq += 6 * (settings_.n_grasp - 1);
   const int nineq = settings_.torque_limits ? nj_ : 0;
   qp_.resize(nv_ + n_lambda_, neq, nineq);  // within the fixed capacity: never allocates

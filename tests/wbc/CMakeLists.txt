@@ -11,3 +11,10 @@ target_link_libraries(cocarry_wbc_test_robot PUBLIC cocarry_wbc cocarry_build_fl
 cocarry_add_test(test_wbc_dynamics SOURCES test_wbc_dynamics.cpp DEPS cocarry_wbc_test_robot LABELS unit)
 cocarry_add_test(test_wbc_tasks SOURCES test_wbc_tasks.cpp DEPS cocarry_wbc_test_robot LABELS unit)
 cocarry_add_test(test_wbc_states SOURCES test_wbc_states.cpp DEPS cocarry_wbc_test_robot cocarry_alloc_guard LABELS unit)
+if(DEFINED COCARRY_ROBOT AND TARGET cocarry_wpg_tools)
+  # The firmware robot (JVRC-1) with the WPG leader's reference.
+  cocarry_add_test(test_wbc_jvrc1 SOURCES test_wbc_jvrc1.cpp DEPS cocarry_wbc cocarry_wpg_tools LABELS unit)
+endif()
+if(DEFINED COCARRY_ROBOT)
+  cocarry_add_benchmark(wbc_bench SOURCES wbc_bench.cpp DEPS cocarry_wbc)
+endif()

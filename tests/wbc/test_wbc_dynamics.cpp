@@ -2,6 +2,7 @@
 // the solution satisfies the full dynamics M qdd + nle = S' tau + J' f (checked with RNEA, not
 // with the CRBA/nle the controller used), lambda >= 0 keeps forces in the friction cone, torque
 // and joint limits hold.
+#include "tests/wbc/physics_check.hpp"
 #include "tests/wbc/wbc_fixture.hpp"
 
 using namespace cocarry;
@@ -9,56 +10,6 @@ using namespace cocarry::wbc;
 using namespace cocarry::wbc::testing;
 using Vec3 = Eigen::Vector3d;
 
-namespace {
-
-// Classical acceleration of a frame for the given (q, v, qdd), from a fresh forward pass.
-Eigen::Matrix<double, 6, 1> frame_acceleration(const TestModel& m, const TestModel::ConfigVector& q,
-                                               const TestModel::TangentVector& v, const TestModel::TangentVector& a,
-                                               int frame) {
-  TestData d;
-  model::forward_kinematics(m, d, q, v, a);
-  return model::frame_bias_acceleration(m, d, frame, model::ReferenceFrame::kWorldAligned);
-}
-
-void check_tick_physics(const TestModel& m, const Controller& wbc, const TestModel::ConfigVector& q,
-                        const TestModel::TangentVector& v, const SubtaskConfig& cfg, const WbcSettings<double>& s) {
-  const auto& out = wbc.output();
-  ASSERT_EQ(out.status, WbcStatus::kOk) << to_string(out.qp_status);
-  // Contact accelerations (eq. 42).
-  for (int foot = 0; foot < 2; ++foot) {
-    if (!cfg.contact[foot]) continue;
-    const auto acc = frame_acceleration(m, q, v, out.qdd, s.foot_frame[foot]);
-    EXPECT_LT(acc.cwiseAbs().maxCoeff(), 1e-9) << "foot " << foot << ": " << acc.transpose();
-  }
-  // Full dynamics through RNEA: tau_full = [0; tau] + sum_corners J_c' f_c.
-  TestData d;
-  const TestModel::TangentVector tau_full = model::rnea(m, d, q, v, out.qdd);
-  TestModel::TangentVector rhs = TestModel::TangentVector::Zero();
-  rhs.tail<Controller::kNj>() = out.tau;
-  model::forward_kinematics(m, d, q);
-  for (int foot = 0; foot < 2; ++foot) {
-    TestData::Matrix6xNv J;
-    model::frame_jacobian(m, d, s.foot_frame[foot], model::ReferenceFrame::kWorldAligned, J);
-    for (int c = 0; c < 4; ++c) {
-      const Vec3 r = d.oRf[s.foot_frame[foot]] * s.foot_corners[foot][c];
-      const Vec3& f = out.contact_force[foot][c];
-      // J_point' f = J_lin' f + J_ang' (r x f)
-      rhs += J.topRows<3>().transpose() * f + J.bottomRows<3>().transpose() * r.cross(f);
-      if (!cfg.contact[foot]) EXPECT_EQ(f.norm(), 0.0);
-      // Friction cone: tangential <= mu normal (normal = sole z).
-      const Vec3 n = d.oRf[s.foot_frame[foot]].col(2);
-      const double fn = f.dot(n);
-      EXPECT_GE(fn, -1e-9);
-      EXPECT_LE((f - fn * n).norm(), s.friction_coefficient * fn + 1e-9);
-    }
-  }
-  const double scale = std::max(1.0, tau_full.cwiseAbs().maxCoeff());
-  EXPECT_LT((tau_full - rhs).cwiseAbs().maxCoeff() / scale, 1e-8) << (tau_full - rhs).transpose();
-  // Torque limits.
-  for (int j = 0; j < Controller::kNj; ++j) EXPECT_LE(std::abs(out.tau(j)), m.effort_limit[j + 1] + 1e-9);
-}
-
-}  // namespace
 
 TEST(WbcDynamics, DoubleSupportTickSatisfiesContactAndDynamics) {
   Rig rig;
@@ -67,8 +18,11 @@ TEST(WbcDynamics, DoubleSupportTickSatisfiesContactAndDynamics) {
   TestModel::TangentVector v = rig.wbc->output().v;
   for (int k = 0; k < 40; ++k) {
     rig.wbc->update(rig.ref);
-    check_tick_physics(rig.model, *rig.wbc, q, v, subtask(WbcState::kDoubleSupport), rig.wbc->settings());
-    if (HasFatalFailure() || HasFailure()) return;
+    ASSERT_EQ(rig.wbc->output().status, WbcStatus::kOk);
+    const auto r = check_tick_physics(rig.model, *rig.wbc, q, v, subtask(WbcState::kDoubleSupport));
+    EXPECT_LT(r.foot_acc, 1e-9);
+    EXPECT_LT(r.dynamics, 1e-8);
+    if (HasFailure()) return;
     q = rig.wbc->output().q;
     v = rig.wbc->output().v;
   }
@@ -98,7 +52,10 @@ TEST(WbcDynamics, SingleSupportTickCarriesTheRobotOnOneFoot) {
   TestModel::TangentVector v = rig.wbc->output().v;
   for (int k = 0; k < 20; ++k) {
     rig.wbc->update(rig.ref);
-    check_tick_physics(rig.model, *rig.wbc, q, v, subtask(WbcState::kLeftSingleSupport), rig.wbc->settings());
+    ASSERT_EQ(rig.wbc->output().status, WbcStatus::kOk);
+    const auto r = check_tick_physics(rig.model, *rig.wbc, q, v, subtask(WbcState::kLeftSingleSupport));
+    EXPECT_LT(r.foot_acc, 1e-9);
+    EXPECT_LT(r.dynamics, 1e-8);
     if (HasFailure()) return;
     q = rig.wbc->output().q;
     v = rig.wbc->output().v;
@@ -124,4 +81,23 @@ TEST(WbcDynamics, JointLimitsAreNeverViolated) {
     }
   }
   EXPECT_NEAR(rig.wbc->output().q(7 + knee), rig.model.upper[knee + 1], 1e-3);  // it did reach the limit
+}
+
+TEST(WbcDynamics, ContactSelectionReleasesOnlyTheClearedAxis) {
+  // Left sole: yaw (bit 5) released. A yaw-rate posture demand on the left hip yaw may now turn
+  // the foot about its normal; the five selected axes keep zero acceleration.
+  auto s = test_settings();
+  s.contact_mask[0] = 0x1F;
+  Rig rig(s);
+  rig.ref.posture(joint("L_HIP_Y")) += 0.3;
+  const auto q = rig.wbc->output().q;
+  const auto v = rig.wbc->output().v;
+  const auto& out = rig.wbc->update(rig.ref);
+  ASSERT_EQ(out.status, WbcStatus::kOk);
+  EXPECT_EQ(rig.wbc->problem().neq, 6 + 5 + 6);
+  TestData d;
+  model::forward_kinematics(rig.model, d, q, v, out.qdd);
+  const auto acc = model::frame_bias_acceleration(rig.model, d, kLeftFoot, model::ReferenceFrame::kWorldAligned);
+  EXPECT_LT(acc.head<5>().cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT(std::abs(acc(5)), 1e-3);  // the released yaw does accelerate
 }
