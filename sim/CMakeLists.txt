@@ -10,7 +10,8 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
-set(COCARRY_JVRC1_DIR "/work/shared/models/jvrc1" CACHE PATH "JVRC-1 model folder (urdf/, convex/, rsdf/)")
+get_filename_component(_jvrc1_default ${PROJECT_SOURCE_DIR}/../shared/models/jvrc1 ABSOLUTE)
+set(COCARRY_JVRC1_DIR "${_jvrc1_default}" CACHE PATH "JVRC-1 model folder (urdf/, convex/, rsdf/)")
 
 cocarry_host_library(cocarry_sim_plant SOURCES
   plant/robot_description.cpp
