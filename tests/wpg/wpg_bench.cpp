@@ -64,5 +64,5 @@ void BM_WpgTick(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_WpgTick)->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->UseManualTime()->Iterations(321)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WpgTick)->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->UseManualTime()->Iterations(3210)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
