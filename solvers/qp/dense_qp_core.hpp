@@ -43,6 +43,7 @@ struct WorkspaceState {
   bool final_valid = false;       ///< J, R and the active list are the final ones of the last success
   bool equilibrated = false;      ///< the scaling was computed with Settings::equilibrate
   double regularization = 0.0;    ///< the regularization L was computed with
+  double min_pivot_ratio = 1.0;   ///< min L_jj^2 / Hs_jj of the stored Cholesky (~ 1 / cond)
   int q = 0;                      ///< active constraints in J, R (equalities first)
   int q_eq = 0;                   ///< how many of them are equalities
   int guess_count = 0;            ///< entries in the warm-start list (final list of the last success)

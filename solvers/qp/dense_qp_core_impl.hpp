@@ -158,6 +158,9 @@ QpStatus GoldfarbIdnani<S>::factorise() {
     kernels::mat_vec_sub_ld(L + j, n, n - j, j, row, Lj + j);
     const S pivot = Lj[j];
     if (!(pivot > tol_pd_ * Hs[j * n + j]) || !(pivot > tiny_)) return QpStatus::kNotPositiveDefinite;
+    // Smallest relative pivot: about 1 / cond(Hs), decides whether to refine (run()).
+    const double ratio = T::to_double(pivot / Hs[j * n + j]);
+    if (j == 0 || ratio < st_.min_pivot_ratio) st_.min_pivot_ratio = ratio;
     const S ljj = T::sqrt(pivot);
     Lj[j] = ljj;
     if (j + 1 < n) kernels::scale_copy(S(1) / ljj, Lj + j + 1, Lj + j + 1, n - j - 1);
@@ -677,9 +680,14 @@ QpStatus GoldfarbIdnani<S>::run(std::uint8_t change, SolutionView<S>& out, Info&
   info.iterations = iterations_;
   info.active_constraints = st_.q;
   if (st != QpStatus::kOptimal) return info.status = st;
-  for (int k = 0; k < set_.refinement_steps; ++k)
-    if (!refine()) return info.status = QpStatus::kNumericalFailure;
-  if (set_.refinement_steps > 0) compute_slacks();
+  // Refinement only pays when H is ill-conditioned; otherwise the GI iterate is already
+  // accurate to a few eps * cond(Hs) and the slacks of the last optimality check are exact.
+  if (st_.min_pivot_ratio < set_.refinement_threshold) {
+    for (int k = 0; k < set_.refinement_steps; ++k)
+      if (!refine()) return info.status = QpStatus::kNumericalFailure;
+    if (set_.refinement_steps > 0) compute_slacks();
+    info.refined = set_.refinement_steps > 0;
+  }
   for (int i = 0; i < n; ++i)
     if (!T::is_usable(w_.x[i])) return info.status = QpStatus::kNumericalFailure;
   for (int k = 0; k < st_.q; ++k)

@@ -75,14 +75,18 @@ struct Settings {
   bool warm_start = false;        ///< start from the previous successful solve's active set
   bool compute_residuals = false; ///< fill Info's KKT residuals (costs one H x and one C' z)
   int refinement_steps = 1;       ///< iterative refinement steps on the final active set (0..3)
+  /// Refine only when the smallest relative Cholesky pivot (about 1 / cond(H scaled)) is below this.
+  double refinement_threshold = 1e-4;
 
   /// kOk when every field is in range (max_iterations >= 1, tolerances in (0, 1),
-  /// regularization >= 0 and finite, refinement_steps in 0..3), kInvalidInput otherwise.
+  /// regularization >= 0 and finite, refinement_steps in 0..3, refinement_threshold in [0, 1]),
+  /// kInvalidInput otherwise.
   Status validate() const {
     const bool tol_ok = primal_tolerance > 0.0 && primal_tolerance < 1.0 && dependence_tolerance > 0.0 &&
                         dependence_tolerance < 1.0 && pd_tolerance > 0.0 && pd_tolerance < 1.0;
     const bool reg_ok = regularization >= 0.0 && regularization < 1e30;  // false for NaN too
-    const bool ref_ok = refinement_steps >= 0 && refinement_steps <= 3;
+    const bool ref_ok = refinement_steps >= 0 && refinement_steps <= 3 && refinement_threshold >= 0.0 &&
+                        refinement_threshold <= 1.0;
     return (max_iterations >= 1 && tol_ok && reg_ok && ref_ok) ? Status::kOk : Status::kInvalidInput;
   }
 };
@@ -94,6 +98,7 @@ struct Info {
   int active_constraints = 0;     ///< equalities + active rows + active bounds at the end
   bool factorisation_reused = false;  ///< Cholesky of H reused from the previous solve
   bool active_set_reused = false;     ///< the previous final factorisation (J, R) was reused as-is
+  bool refined = false;               ///< iterative refinement ran (ill-conditioned H)
   double objective = 0.0;         ///< 1/2 x'Hx + g'x at the returned x (original units)
   double primal_residual = 0.0;   ///< max violation of equalities, rows and bounds (original units)
   // Filled only with Settings::compute_residuals:

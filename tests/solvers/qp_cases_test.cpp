@@ -286,6 +286,7 @@ TEST(QpCases, IllConditionedHessian) {
   Info info;
   ASSERT_EQ(solve(*s, settings, *ws, *sol, info), QpStatus::kOptimal);
   const auto r = qptest::check_kkt(*s, *sol);
+  EXPECT_TRUE(info.refined);  // smallest relative pivot 1.6e-6 < refinement_threshold
   std::printf("cond 1e8: stationarity %.3g primal %.3g dual sign %.3g complementarity %.3g\n", r.stationarity, r.primal,
               r.dual_sign, r.complementarity);
   EXPECT_LT(r.worst(), 1e-9);
