@@ -47,7 +47,7 @@ std::size_t DatagramReader::next(std::uint8_t* buf, std::size_t cap) {
     if (size != 0 && size <= left) n = size;
   }
   const std::size_t copied = n < cap ? n : cap;
-  std::memcpy(buf, data_ + pos_, copied);
+  if (copied != 0) std::memcpy(buf, data_ + pos_, copied);
   pos_ += n;
   return copied;
 }
@@ -72,8 +72,8 @@ Status UdpEndpoint::open(std::uint16_t local_port, std::uint16_t peer_port) {
 }
 
 Status UdpEndpoint::queue(const std::uint8_t* frame, std::size_t n) {
-  if (tx_len_ + n > kMaxDatagram) return Status::kCapacityExceeded;
-  std::memcpy(tx_ + tx_len_, frame, n);
+  if (tx_len_ + n > kMaxDatagram || (frame == nullptr && n != 0)) return Status::kCapacityExceeded;
+  if (n != 0) std::memcpy(tx_ + tx_len_, frame, n);
   tx_len_ += n;
   return Status::kOk;
 }

@@ -340,6 +340,27 @@ TEST_F(Hrp4BoardTest, DriverWatchdogTripsWhenTheControllerStopsWriting) {
   EXPECT_EQ(s.joints[0].servo, hal::ServoState::kOn);
 }
 
+TEST(BusBoardSpec, ARunTimeTableThatFailsItsChecksIsRefusedNotIndexed) {
+  JointSpec joints[2] = {kHrp4Joints[0], kHrp4Joints[1]};
+  joints[1].address = joints[0].address;  // duplicate address
+  const BoardSpec bad{joints, 2, 2, kHrp4ForceSensors, kHrp4Board.imu, hal::Nanoseconds{12'000'000}, 0.1};
+  auto link = std::make_unique<sil::LockstepLink>();
+  BusBoard board(bad, link->controller_end());
+  DeviceSide device(bad, link->plant_end());
+  EXPECT_FALSE(board.spec_ok());
+  hal::SensorFrame s;
+  hal::CommandFrame c;
+  c.n_joints = 2;
+  EXPECT_EQ(board.read(s), Status::kInvalidInput);
+  EXPECT_EQ(board.write(c), Status::kInvalidInput);
+  const std::uint8_t junk[4] = {0xA5, 0x02, 0x31, 0};
+  EXPECT_EQ(board.ingest(junk, sizeof junk), Status::kInvalidInput);
+  DeviceJointCommand out[2];
+  std::uint32_t frames = 0;
+  EXPECT_EQ(device.receive_commands(out, 2, frames), Status::kInvalidInput);
+  EXPECT_EQ(link->to_plant().size(), 0u);
+}
+
 /// Firmware-style code written once against the Board concept (no knowledge of the board type).
 template <class Board>
 double hold_and_read_knee(Board& board, hal::CommandFrame& cmd, hal::SensorFrame& sensed, int knee) {

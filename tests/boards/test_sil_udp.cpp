@@ -100,6 +100,29 @@ TEST(SilUdp, SilentPlantTimesOut) {
   EXPECT_EQ(board->read(s), Status::kNotReady);
 }
 
+TEST(SilUdp, LateControllerCountsPiledUpFramesAsMissedAndKeepsTheNewest) {
+  // Both ends in this process: the plant sends three cycles before the controller waits once.
+  auto port = std::make_unique<UdpBusPort>();
+  auto link = std::make_unique<UdpPlantLink>();
+  ASSERT_EQ(port->open(0, 0, hal::Nanoseconds{200'000'000}), Status::kOk);
+  ASSERT_EQ(link->open(0, port->local_port()), Status::kOk);
+  port->set_plant_port(link->local_port());
+  auto board = std::make_unique<SilBoard>(*port);
+  auto plant = std::make_unique<PlantPort>(*link);
+  auto sensors = std::make_unique<PlantSensors>();
+  for (int k = 1; k <= 3; ++k) {
+    sensors->joints[jvrc_bus_index("R_KNEE")].q = 0.1 * k;
+    ASSERT_EQ(plant->send_sensors(*sensors), Status::kOk);
+  }
+  ASSERT_EQ(board->wait_next_frame(), Status::kOk);
+  EXPECT_EQ(board->missed_frames(), 2u);
+  hal::SensorFrame s;
+  EXPECT_EQ(board->read(s), Status::kOk);
+  EXPECT_NEAR(s.joints[3].q, 0.3, 1e-5);  // the newest cycle's value
+  EXPECT_EQ(s.health.frames_ok, 3u * (44u + 5u));
+  EXPECT_EQ(s.health.duplicates + s.health.frames_lost, 0u);
+}
+
 TEST(DatagramReader, SplitsFramesAndHandsOverGarbageWhole) {
   std::uint8_t d[100] = {};
   hrp4::ImuMsg m;

@@ -25,8 +25,9 @@ std::uint8_t mode_bits(hal::ControlMode m) { return static_cast<std::uint8_t>(m)
 }  // namespace
 
 BusBoard::BusBoard(const BoardSpec& spec, BusPort& port, const hal::CommandLimits& limits)
-    : spec_(spec), port_(port), limits_(limits) {
+    : spec_(spec), port_(port), limits_(limits), spec_ok_(check_board_spec(spec)) {
   for (std::int16_t& d : device_of_address_) d = -1;
+  if (!spec_ok_) return;  // a table that fails its checks is never indexed (every call refuses)
   for (std::uint16_t i = 0; i < spec_.n_joints; ++i) {
     device_of_address_[spec_.joints[i].address] = static_cast<std::int16_t>(i);
     joints_[i].sample.tau_valid = false;
@@ -58,6 +59,7 @@ void BusBoard::count(DecodeStatus s) {
 }
 
 Status BusBoard::ingest(const std::uint8_t* data, std::size_t n) {
+  if (!spec_ok_) return Status::kInvalidInput;
   if (data == nullptr || n < 3) {
     ++health_.length_errors;
     return Status::kCorrupt;
@@ -219,6 +221,7 @@ Status BusBoard::ingest_imu(const std::uint8_t* data, std::size_t n) {
 }
 
 Status BusBoard::read(hal::SensorFrame& out) {
+  if (!spec_ok_) return Status::kInvalidInput;
   // Bounded drain: a babbling transport cannot keep the tick here forever.
   const std::uint32_t max_frames = 4u * (spec_.n_joints + hal::kNumForceSensors + 1u);
   std::uint8_t buf[kMaxFrameSize + 1];  // +1: an over-long frame is seen as such
@@ -350,6 +353,7 @@ Status BusBoard::send_targets() {
 }
 
 Status BusBoard::write(const hal::CommandFrame& cmd) {
+  if (!spec_ok_) return Status::kInvalidInput;
   const Status s = convert(cmd);
   if (s != Status::kOk) {
     ++health_.rejected_commands;

@@ -27,7 +27,8 @@ struct DeviceCounters {
 
 class BusBoard {
  public:
-  /// spec must satisfy check_board_spec (static_assert'ed next to every table).
+  /// spec must satisfy check_board_spec (static_assert'ed next to every table); a spec built at
+  /// run time that fails it makes read/write/ingest return kInvalidInput (spec_ok() is false).
   BusBoard(const BoardSpec& spec, BusPort& port, const hal::CommandLimits& limits = {});
 
   /// Wait for the next 5 ms frame (port's cycle signal). kTimeout if the cycle source is silent.
@@ -54,6 +55,7 @@ class BusBoard {
   /// Device index: bus joint 0..n_joints-1, then the 4 F/T sensors, then the IMU (clamped).
   const DeviceCounters& device_counters(std::uint16_t device) const;
   const BoardSpec& spec() const { return spec_; }
+  bool spec_ok() const { return spec_ok_; }
 
  private:
   struct JointState {
@@ -81,6 +83,7 @@ class BusBoard {
   const BoardSpec& spec_;
   BusPort& port_;
   hal::CommandLimits limits_;
+  bool spec_ok_;
   hal::BusHealth health_;
   DeviceCounters dev_[kMaxBusJoints + hal::kNumForceSensors + 1];
   JointState joints_[kMaxBusJoints];

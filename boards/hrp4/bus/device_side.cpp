@@ -27,8 +27,10 @@ hal::ControlMode mode_of(std::uint8_t bits) {
 
 }  // namespace
 
-DeviceSide::DeviceSide(const BoardSpec& spec, FrameLink& link) : spec_(spec), link_(link) {
+DeviceSide::DeviceSide(const BoardSpec& spec, FrameLink& link)
+    : spec_(spec), link_(link), spec_ok_(check_board_spec(spec)) {
   for (std::int16_t& j : joint_of_address_) j = -1;
+  if (!spec_ok_) return;
   for (std::uint16_t i = 0; i < spec_.n_joints; ++i) {
     joint_of_address_[spec_.joints[i].address] = static_cast<std::int16_t>(i);
   }
@@ -79,7 +81,7 @@ Status DeviceSide::ingest(const std::uint8_t* data, std::size_t n, DeviceJointCo
 
 Status DeviceSide::receive_commands(DeviceJointCommand* out, std::uint16_t n, std::uint32_t& frames) {
   frames = 0;
-  if (out == nullptr || n != spec_.n_joints) return Status::kInvalidInput;
+  if (!spec_ok_ || out == nullptr || n != spec_.n_joints) return Status::kInvalidInput;
   for (std::uint16_t i = 0; i < n; ++i) out[i].fresh = false;
   bool corrupt = false;
   std::uint8_t buf[kMaxFrameSize + 1];
@@ -110,7 +112,7 @@ Status DeviceSide::receive_commands(DeviceJointCommand* out, std::uint16_t n, st
 }
 
 Status DeviceSide::send_sensors(const DeviceSensors& in) {
-  if (in.joints == nullptr || in.n_joints != spec_.n_joints || in.gyro == nullptr || in.accel == nullptr) {
+  if (!spec_ok_ || in.joints == nullptr || in.n_joints != spec_.n_joints || in.gyro == nullptr || in.accel == nullptr) {
     return Status::kInvalidInput;
   }
   for (const double* w : in.ft) {

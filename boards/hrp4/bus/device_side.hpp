@@ -68,6 +68,7 @@ class DeviceSide {
 
   const BoardSpec& spec_;
   FrameLink& link_;
+  bool spec_ok_;  ///< check_board_spec(spec_); when false every call returns kInvalidInput
   hal::BusHealth health_;
   StreamTracker rx_[kMaxBusJoints];
   std::uint16_t rx_seq_last_[kMaxBusJoints] = {};
