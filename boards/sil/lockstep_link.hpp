@@ -3,7 +3,7 @@
 // Deterministic: time advances exactly 5 ms per wait_next_frame(), which first runs the plant's
 // registered step function (receive commands, simulate 5 ms, send sensors). No threads, no heap.
 //
-//   sil::LockstepLink link;                      // static storage (about 17 KB)
+//   sil::LockstepLink link;                      // static storage (about 18.5 KB)
 //   sil::SilBoard board(link.controller_end());
 //   sil::PlantPort plant(link.plant_end());
 //   link.set_plant_step(&my_step, &my_plant);    // my_step(void*) uses `plant`

@@ -5,7 +5,7 @@
 // PlantPort bound to the other end of a transport (sil::LockstepLink in-process, or
 // sil::UdpPlantLink across processes) and, once per 5 ms bus frame:
 //
-//   sil::PlantCommands cmd;                      // static or member storage (about 4 KB)
+//   sil::PlantCommands cmd;                      // static or member storage (about 2.2 KB)
 //   port.receive_commands(cmd);                  // decode every command frame that arrived
 //   for (i < sil::kJvrcBusJoints) apply cmd.joints[i]  (PD: tau = kp (q_ref - q) + kd (qdot_ref
 //        - qdot) + tau_ff when servo_on && mode == kPosition; tau_ff alone in kTorque; 0 in kFree)
