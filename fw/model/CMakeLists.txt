@@ -24,15 +24,15 @@ set(_gen_dir ${PROJECT_BINARY_DIR}/generated/cocarry/model)
 function(cocarry_generate_robot name)
   set(out ${_gen_dir}/${name}_model.hpp)
   add_custom_command(OUTPUT ${out}
-    COMMAND ${_modelc} --robot ${_robots_dir}/${name}.yaml --out ${out} ${ARGN}
+    COMMAND ${_modelc} --robot ${_robots_dir}/${name}.yaml --out ${out} --depfile ${out}.d ${ARGN}
     DEPENDS ${_modelc_dep} ${_robots_dir}/${name}.yaml
+    DEPFILE ${out}.d
     COMMENT "cocarry-modelc: ${name}"
     VERBATIM)
   set(COCARRY_GENERATED_${name} ${out} PARENT_SCOPE)
 endfunction()
 
-# The URDF files are inputs too (a change there regenerates).
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_robots_dir}/jvrc1.yaml ${_robots_dir}/hrp4c.yaml)
+# The URDF and rsdf files the YAML names are inputs too: cocarry-modelc writes a depfile.
 cocarry_generate_robot(jvrc1)
 # HRP-4C's inertia data is invalid: it compiles only with the explicit, documented repair.
 cocarry_generate_robot(hrp4c --repair-inertia)

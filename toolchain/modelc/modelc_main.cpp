@@ -1,7 +1,7 @@
 // cocarry-modelc: the model compiler. Reads a YAML robot description (URDF, rsdf, joints, frames)
 // and writes a header of constexpr tables for fw/model.
 //   cocarry-modelc --robot toolchain/robots/jvrc1.yaml --out build/generated/cocarry/model/jvrc1_model.hpp
-//                  [--repair-inertia]
+//                  [--depfile header.d] [--repair-inertia]
 // Exit status: 0 written, 1 invalid robot (one message on stderr naming file, link/joint and rule),
 // 2 usage or output error.
 #include <cstdio>
@@ -15,17 +15,19 @@
 #include "toolchain/modelc/runtime_tables.hpp"
 
 int main(int argc, char** argv) {
-  std::string yaml, out;
+  std::string yaml, out, depfile;
   cocarry::modelc::LoadOptions options;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--robot") && i + 1 < argc) {
       yaml = argv[++i];
     } else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
       out = argv[++i];
+    } else if (!std::strcmp(argv[i], "--depfile") && i + 1 < argc) {
+      depfile = argv[++i];
     } else if (!std::strcmp(argv[i], "--repair-inertia")) {
       options.repair_inertia = true;
     } else {
-      std::fprintf(stderr, "usage: cocarry-modelc --robot ROBOT.yaml --out HEADER [--repair-inertia]\n");
+      std::fprintf(stderr, "usage: cocarry-modelc --robot ROBOT.yaml --out HEADER [--depfile D] [--repair-inertia]\n");
       return 2;
     }
   }
@@ -55,5 +57,12 @@ int main(int argc, char** argv) {
     }
   }
   std::filesystem::rename(tmp, out);
+  if (!depfile.empty()) {
+    // Make-style dependency file: the header depends on every input the front end read.
+    std::ofstream f(depfile);
+    f << out << ":";
+    for (const std::string& in : d.input_files) f << " " << in;
+    f << "\n";
+  }
   return 0;
 }

@@ -295,6 +295,9 @@ LoadResult build(const std::string& urdf_file, const std::string& yaml_file, con
   RobotDescription d;
   d.name = y.name;
   d.urdf_file = urdf_file;
+  if (!yaml_file.empty()) d.input_files.push_back(yaml_file);
+  d.input_files.push_back(urdf_file);
+  for (const std::string& rf : y.rsdf) d.input_files.push_back(rf);
   if (!is_identifier(d.name)) return fail(yaml_file.empty() ? urdf_file : yaml_file, "name '" + d.name + "'", "yaml-parse", "robot name must be a C++ identifier");
 
   // Per-link inertia (every link that has an <inertial>).

@@ -75,6 +75,7 @@ struct RobotDescription {
   std::vector<ContactSurface> surfaces;
   std::vector<std::string> locked_joints;  ///< moving URDF joints not in the model (held at their lock value)
   std::vector<std::string> repairs;        ///< human-readable list of repairs applied (empty by default)
+  std::vector<std::string> input_files;    ///< YAML, URDF and rsdf files read (build dependencies)
 
   int njoints() const { return static_cast<int>(bodies.size()) - 1; }
   int nq() const { return 7 + njoints(); }
