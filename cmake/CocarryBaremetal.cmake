@@ -4,9 +4,6 @@
 # <target>)`). The image target is created now; its libraries are linked by a call deferred to
 # the end of the top-level CMakeLists, so it sees every component regardless of directory order.
 if(COCARRY_TARGET STREQUAL "bare-metal" AND EXISTS ${PROJECT_SOURCE_DIR}/toolchain/baremetal/CMakeLists.txt)
-  # CMake predefines $<LINK_LIBRARY:WHOLE_ARCHIVE,...> for Linux, not for a Generic system.
-  set(CMAKE_CXX_LINK_LIBRARY_USING_WHOLE_ARCHIVE "LINKER:--whole-archive" "<LINK_ITEM>" "LINKER:--no-whole-archive")
-  set(CMAKE_CXX_LINK_LIBRARY_USING_WHOLE_ARCHIVE_SUPPORTED TRUE)
   add_subdirectory(${PROJECT_SOURCE_DIR}/toolchain/baremetal ${PROJECT_BINARY_DIR}/baremetal)
   cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL cocarry_link_baremetal_image)
 endif()

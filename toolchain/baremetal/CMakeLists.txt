@@ -31,7 +31,12 @@ function(cocarry_link_baremetal_image)
     list(APPEND files "$<TARGET_FILE:${lib}>")
   endforeach()
   message(STATUS "cocarry bare-metal link test links: ${linked}")
-  target_link_libraries(cocarry_r5_linktest PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${linked}>")
+  # --whole-archive by hand: CMake's $<LINK_LIBRARY:WHOLE_ARCHIVE> refuses a library that also
+  # arrives as a plain transitive dependency (cocarry_core always does). Loading every member
+  # first makes the later plain occurrences no-ops.
+  target_link_libraries(cocarry_r5_linktest PRIVATE ${linked})
+  add_dependencies(cocarry_r5_linktest ${linked})
+  target_link_options(cocarry_r5_linktest PRIVATE -Wl,--whole-archive ${files} -Wl,--no-whole-archive)
   string(REPLACE ";" "|" files "${files}")
   set_property(TARGET cocarry_r5_linktest PROPERTY COCARRY_LINKED_FILES "${files}")
 endfunction()
