@@ -97,3 +97,22 @@ TEST(WpgFloat, FloatGeneratorAgreesWithDouble) {
   const float xf = follower_walk<float>(nullptr);
   EXPECT_NEAR(static_cast<double>(xf), xd, 5e-3);
 }
+
+TEST(WpgPredictor, SettingsSelectTheLinearPredictorInTheGenerator) {
+  w::Wpg<double>& g = generator<double>();
+  w::Settings<double> st = w::Settings<double>::for_mode(w::Mode::kFollower);
+  st.predictor = w::Predictor::kLinear;
+  ASSERT_EQ(g.init(st, {0.0, 0.095, 0.0}, {0.0, -0.095, 0.0}, 0), w::WpgStatus::kOk);
+  // A push growing by 1 N per 100 ms: the plan's predicted wrench carries that slope for 5 samples.
+  for (int i = 0; i <= 3; ++i) {
+    w::WpgInput<double> in;
+    in.now_us = i * w::kSamplePeriodUs;
+    in.force = V3(10.0 + i, 0, -50.0);
+    ASSERT_EQ(g.plan(in), w::WpgStatus::kOk);
+  }
+  const w::Plan<double>& p = g.current_plan();
+  for (int k = 0; k < w::kHorizon; ++k) {
+    EXPECT_DOUBLE_EQ(p.force[k].x(), 13.0 + std::min(k + 1, 5)) << k;
+    EXPECT_DOUBLE_EQ(p.force[k].z(), -50.0);
+  }
+}
