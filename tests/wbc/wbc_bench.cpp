@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -102,26 +103,40 @@ void run(benchmark::State& state, bool single) {
     state.SkipWithError("set-up failed");
     return;
   }
-  std::vector<double> us;
+  // Wall time per tick, and the thread's CPU time per tick (free of preemption on a shared VM).
+  std::vector<double> us, cpu_us;
   us.reserve(200000);
+  cpu_us.reserve(200000);
+  auto thread_cpu = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+  };
   int failures = 0, iterations = 0;
   for (auto _ : state) {
+    const double c0 = thread_cpu();
     const auto t0 = std::chrono::steady_clock::now();
     failures += c.tick() == WbcStatus::kOk ? 0 : 1;
     const auto t1 = std::chrono::steady_clock::now();
+    cpu_us.push_back(thread_cpu() - c0);
     const double d = std::chrono::duration<double>(t1 - t0).count();
     state.SetIterationTime(d);
     us.push_back(d * 1e6);
     iterations += c.wbc.output().qp_info.iterations;
   }
   std::sort(us.begin(), us.end());
-  auto pct = [&](double p) { return us[static_cast<std::size_t>(p * static_cast<double>(us.size() - 1))]; };
-  state.counters["median_us"] = pct(0.5);
-  state.counters["p99_us"] = pct(0.99);
+  std::sort(cpu_us.begin(), cpu_us.end());
+  auto pct = [](const std::vector<double>& x, double p) {
+    return x[static_cast<std::size_t>(p * static_cast<double>(x.size() - 1))];
+  };
+  state.counters["median_us"] = pct(us, 0.5);
+  state.counters["p99_us"] = pct(us, 0.99);
   state.counters["max_us"] = us.back();
+  state.counters["cpu_median_us"] = pct(cpu_us, 0.5);
+  state.counters["cpu_p99_us"] = pct(cpu_us, 0.99);
+  state.counters["cpu_max_us"] = cpu_us.back();
   state.counters["qp_failures"] = failures;
   state.counters["qp_iter_mean"] = static_cast<double>(iterations) / static_cast<double>(us.size());
-  state.counters["n_vars"] = c.wbc.num_variables();
 }
 
 void BM_WbcTickHoldDoubleSupport(benchmark::State& state) { run(state, false); }
