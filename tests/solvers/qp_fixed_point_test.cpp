@@ -50,6 +50,8 @@ TEST(QpFixedPoint, MpcProblemsMatchDouble) {
   auto sd = std::make_unique<Solution<double, 40, 1, 96>>();
   auto sx = std::make_unique<Solution<double, 40, 1, 96>>();  // fixed-point result in double
   Settings settings;
+  // Always refine: 32 fraction bits lose ~4 digits to cond(H) ~1e4 (3.5e-7 unrefined).
+  settings.refinement_threshold = 1.0;
   double worst_dx = 0, worst_kkt = 0, worst_star = 0;
   int max_iter = 0;
   const int count = 20;
