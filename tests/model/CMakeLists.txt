@@ -39,3 +39,9 @@ endif()
 
 # Timing (reported in docs/notes/model.md, never asserted) and callgrind instruction counts.
 cocarry_add_benchmark(bench_model SOURCES bench_model.cpp DEPS cocarry_model)
+
+# The general joint path (prismatic, continuous, oblique axes, rotated origins) on a run-time model.
+if(TARGET cocarry_urdf)
+  cocarry_add_test(test_model_general_joints SOURCES test_model_general_joints.cpp DEPS cocarry_urdf cocarry_model LABELS host)
+  target_compile_definitions(test_model_general_joints PRIVATE COCARRY_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endif()
