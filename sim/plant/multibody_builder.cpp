@@ -244,7 +244,8 @@ bool build_multibody(const RobotDescription& desc, const BuildOptions& options, 
       mb.getLink(static_cast<int>(b) - 1).m_collider = col.get();
     out.colliders.push_back(std::move(col));
     int group = kGroupRobot | (body_contact ? kGroupBodyContact : 0);
-    int mask = has_geometry ? (kGroupGround | kGroupObject) : 0;
+    const bool touches_ground = foot != nullptr || !options.only_feet_touch_ground;
+    int mask = has_geometry ? ((touches_ground ? kGroupGround : 0) | kGroupObject) : 0;
     out.collider_group.push_back(group);
     out.collider_mask.push_back(mask);
   }

@@ -46,6 +46,10 @@ struct BuildOptions {
   std::vector<FootBox> feet;
   std::vector<std::string> body_contact_links;  ///< links also in kGroupBodyContact (name substrings)
   double max_joint_velocity = 100.0;  ///< Bullet's coordinate velocity cap [rad/s]
+  /// Only the feet collide with the ground (default): the static plane's infinite AABB otherwise
+  /// makes every link a narrow-phase pair each step (~10 % of a step). A fallen robot then sinks
+  /// its other links through the floor, which only matters after `fell`.
+  bool only_feet_touch_ground = true;
 };
 
 /// JVRC-1 defaults: box feet from rsdf/jvrc1/*_ANKLE_P_S.rsdf, hulls from convex/jvrc1.
