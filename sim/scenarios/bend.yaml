@@ -16,3 +16,5 @@ controller:
     WAIST_P: 0.4
     R_SHOULDER_P: -0.6
     L_SHOULDER_P: -0.6
+plant:
+  solver_iterations: 50   # the moving CoM makes the feet creep ~2 mm at 20 iterations, 0.3 mm at 50
