@@ -26,8 +26,9 @@ if(COCARRY_BUILD_TESTS)
   enable_testing()
 endif()
 
-# Order matters only through targets: the model compiler must exist before the generated model.
-foreach(dir toolchain fw solvers boards sim tests)
+# Order matters where a folder tests for another's target (if(TARGET ...)): the model compiler
+# before the generated model, the QP solver before fw/wbc and fw/wpg.
+foreach(dir toolchain solvers fw boards sim tests)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
