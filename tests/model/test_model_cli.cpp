@@ -15,7 +15,7 @@
 namespace {
 
 const std::string kCli = COCARRY_MODEL_CLI;
-const std::string kUrdf = "/work/shared/models/jvrc1/urdf/jvrc1.urdf";
+const std::string kUrdf = COCARRY_ROBOTS_DIR "/../../../shared/models/jvrc1/urdf/jvrc1.urdf";  // ../shared beside the repo
 const std::string kYaml = COCARRY_ROBOTS_DIR "/jvrc1.yaml";
 
 /// Runs a command, returns stdout; `status` receives the exit code.
