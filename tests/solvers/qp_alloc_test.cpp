@@ -6,18 +6,14 @@
 
 #include "fw/core/testing/alloc_guard.hpp"
 #include "solvers/qp/dense_qp.hpp"
+#include "tests/solvers/qp_fixture.hpp"
 #include "tests/solvers/qp_generator.hpp"
 
 namespace {
 
 using namespace cocarry::qp;
 
-template <typename S, int N, int E, int M>
-struct Fixture {
-  Problem<S, N, E, M> p;
-  Workspace<S, N, E, M> ws;
-  Solution<S, N, E, M> sol;
-};
+using test::Fixture;
 
 template <typename S, int N, int E, int M>
 void no_alloc_paths(std::uint64_t seed, int n, int neq, int m) {

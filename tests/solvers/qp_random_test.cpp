@@ -7,18 +7,14 @@
 
 #include "solvers/qp/dense_qp.hpp"
 #include "tests/solvers/kkt_checker.hpp"
+#include "tests/solvers/qp_fixture.hpp"
 #include "tests/solvers/qp_generator.hpp"
 
 namespace {
 
 using namespace cocarry::qp;
 
-template <typename S, int N, int E, int M>
-struct Fixture {
-  Problem<S, N, E, M> p;
-  Workspace<S, N, E, M> ws;
-  Solution<S, N, E, M> sol;
-};
+using test::Fixture;
 
 template <typename S, int N, int E, int M>
 void sweep(std::uint64_t seed0, int count, int n, int neq, int m, double kkt_tol, double x_tol) {
