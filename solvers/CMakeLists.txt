@@ -6,7 +6,4 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(cocarry_qp PRIVATE -Wno-maybe-uninitialized)
 endif()
 
-# Host CLI: cocarry-qp solve FILE
-if(COCARRY_IS_HOST)
-  add_subdirectory(tools)
-endif()
+# The host CLI cocarry-qp lives in toolchain/cli/qp (host tools stay out of the firmware folders).

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "fw/wbc/robot_wbc.hpp"
-#include "fw/wpg/tools/walk_runner.hpp"
+#include "toolchain/cli/wpg/walk_runner.hpp"
 #include "tests/wbc/physics_check.hpp"
 
 using namespace cocarry;

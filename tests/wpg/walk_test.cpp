@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "fw/wpg/tools/walk_runner.hpp"
+#include "toolchain/cli/wpg/walk_runner.hpp"
 
 namespace w = cocarry::wpg;
 namespace wt = cocarry::wpg::tools;

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plots a cocarry-wpg run (DIR/wpg.csv) like the spec's Fig. 8 / Fig. 12.
 
-    /usr/bin/python3 fw/wpg/tools/plot_wpg.py DIR [--out PLOTDIR]   (Debian python3-matplotlib)
+    /usr/bin/python3 toolchain/cli/wpg/plot_wpg.py DIR [--out PLOTDIR]   (Debian python3-matplotlib)
 
 Writes wpg_com_zmp.png (CoM and ZMP references, x and y, with the landed footsteps) and
 wpg_force.png (the external force the WPG used, and the CoM velocity).

@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <vector>
 
-#include "fw/wpg/tools/walk_runner.hpp"
+#include "toolchain/cli/wpg/walk_runner.hpp"
 
 namespace w = cocarry::wpg;
 namespace wt = cocarry::wpg::tools;

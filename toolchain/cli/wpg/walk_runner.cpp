@@ -1,4 +1,4 @@
-#include "fw/wpg/tools/walk_runner.hpp"
+#include "toolchain/cli/wpg/walk_runner.hpp"
 
 #include <algorithm>
 #include <chrono>
