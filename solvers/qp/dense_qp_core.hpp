@@ -61,6 +61,7 @@ struct WorkspaceView {
   S* R = nullptr;   ///< upper triangular (n*n column-major, q x q used)
   S* As = nullptr;  ///< scaled equality rows (max_eq*n)
   S* Cs = nullptr;  ///< scaled general rows (max_ineq*n)
+  S* CsT = nullptr; ///< the same transposed: column-major m x n, leading dimension m (for C~ x~)
   S* col_scale = nullptr;  ///< n: x = D x~
   S* eq_scale = nullptr;   ///< max_eq
   S* row_scale = nullptr;  ///< max_ineq

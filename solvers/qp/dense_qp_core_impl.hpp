@@ -210,6 +210,13 @@ void GoldfarbIdnani<S>::scale_rows() {
   };
   scale(p_.A, w_.As, w_.eq_scale, p_.neq);
   scale(p_.C, w_.Cs, w_.row_scale, p_.m);
+  // Transposed copy: the constraint values C~ x~ of every iteration become a register-blocked
+  // column sweep (no horizontal sums), see kernels::mat_vec_ld.
+  const int m = p_.m;
+  for (int i = 0; i < m; ++i) {
+    const S* row = w_.Cs + i * n;
+    for (int j = 0; j < n; ++j) w_.CsT[j * m + i] = row[j];
+  }
 }
 
 template <typename S>
@@ -447,7 +454,7 @@ bool GoldfarbIdnani<S>::refine() {
 
 template <typename S>
 void GoldfarbIdnani<S>::compute_slacks() {
-  kernels::mat_t_vec(w_.Cs, n_, p_.m, w_.x, w_.slack);
+  kernels::mat_vec_ld(w_.CsT, p_.m, p_.m, n_, w_.x, w_.slack);
   kernels::copy(w_.x, w_.slack + p_.m, n_);
 }
 

@@ -4,6 +4,7 @@
 // rows (n = 40..100) pay no per-call set-up; targets without a vector unit (Cortex-R5) and
 // other scalars (fixed point) take plain loops. Nothing here allocates or calls into Eigen.
 #include <cstring>
+#include <type_traits>
 
 #include "solvers/qp/scalar_traits.hpp"
 
@@ -37,10 +38,26 @@ struct Simd {
     for (int i = 0; i < kWidth; ++i) v[i] = a;
     return v;
   }
-  static COCARRY_QP_INLINE S sum(const V& v) {
-    S acc = v[0];
-    for (int i = 1; i < kWidth; ++i) acc += v[i];
-    return acc;
+  /// Sum of the lanes by halving (log2(width) shuffle + add pairs).
+  static COCARRY_QP_INLINE S sum(V v) {
+    using I = std::conditional_t<sizeof(S) == 8, long long, int>;
+    typedef I Mask __attribute__((vector_size(kBytes)));
+    if constexpr (kWidth >= 16) {
+      Mask m{};
+      for (int i = 0; i < kWidth; ++i) m[i] = static_cast<I>((i + 8) % 16);
+      v += __builtin_shuffle(v, m);
+    }
+    if constexpr (kWidth >= 8) {
+      Mask m{};
+      for (int i = 0; i < kWidth; ++i) m[i] = static_cast<I>((i + 4) % 8 + (i / 8) * 8);
+      v += __builtin_shuffle(v, m);
+    }
+    if constexpr (kWidth >= 4) {
+      Mask m{};
+      for (int i = 0; i < kWidth; ++i) m[i] = static_cast<I>((i + 2) % 4 + (i / 4) * 4);
+      v += __builtin_shuffle(v, m);
+    }
+    return v[0] + v[1];
   }
 };
 
@@ -168,13 +185,160 @@ inline bool all_usable(const S* x, int n) {
 }
 
 // Matrix kernels take a column-major block (rows x cols) with leading dimension ld.
+//
+// SIMD layout: the rows are cut into blocks of up to kMaxBlock native vectors whose
+// accumulators stay in registers for the whole sweep over the columns (one load and one FMA
+// per vector and column, no traffic on y), with two interleaved accumulator sets when a block
+// is short so that the FMA latency is hidden. Rows past the last full vector take scalar code.
 
-/// y = M' x  (y has cols entries): one dot per column, four columns share each load of x.
+namespace detail {
+constexpr int kMaxBlock = 8;
+
+/// acc[b] = (kAccumulate ? y : 0) + sign * sum_j x_j M(:, j) on NB vectors of rows.
+template <typename S, int NB, bool kAccumulate, bool kSubtract>
+COCARRY_QP_INLINE void gemv_n_block(const S* M, int ld, int cols, const S* x, S* y) {
+  using W = Simd<S>;
+  using V = typename W::V;
+  constexpr int k = W::kWidth;
+  constexpr bool kTwoSets = NB <= 4;  // short blocks: even / odd columns on separate chains
+  V a[NB], b[kTwoSets ? NB : 1];
+  #pragma GCC unroll 16
+  for (int v = 0; v < NB; ++v) a[v] = kAccumulate ? W::load(y + v * k) : W::splat(S(0));
+  if constexpr (kTwoSets)
+    #pragma GCC unroll 16
+    for (int v = 0; v < NB; ++v) b[v] = W::splat(S(0));
+  int j = 0;
+  if constexpr (kTwoSets) {
+    for (; j + 2 <= cols; j += 2) {
+      const V x0 = W::splat(x[j]);
+      const V x1 = W::splat(x[j + 1]);
+      const S* c0 = M + j * ld;
+      const S* c1 = c0 + ld;
+      #pragma GCC unroll 16
+      for (int v = 0; v < NB; ++v) {
+        if constexpr (kSubtract) {
+          a[v] -= x0 * W::load(c0 + v * k);
+          b[v] -= x1 * W::load(c1 + v * k);
+        } else {
+          a[v] += x0 * W::load(c0 + v * k);
+          b[v] += x1 * W::load(c1 + v * k);
+        }
+      }
+    }
+  }
+  for (; j < cols; ++j) {
+    const V xj = W::splat(x[j]);
+    const S* c = M + j * ld;
+    #pragma GCC unroll 16
+    for (int v = 0; v < NB; ++v) {
+      if constexpr (kSubtract) {
+        a[v] -= xj * W::load(c + v * k);
+      } else {
+        a[v] += xj * W::load(c + v * k);
+      }
+    }
+  }
+  if constexpr (kTwoSets)
+    #pragma GCC unroll 16
+    for (int v = 0; v < NB; ++v) a[v] += b[v];
+  #pragma GCC unroll 16
+  for (int v = 0; v < NB; ++v) W::store(y + v * k, a[v]);
+}
+
+template <typename S, bool kAccumulate, bool kSubtract>
+inline void gemv_n(const S* M, int ld, int rows, int cols, const S* x, S* y) {
+  using W = Simd<S>;
+  constexpr int k = W::kWidth;
+  int i = 0;
+  for (; i + kMaxBlock * k <= rows; i += kMaxBlock * k)
+    gemv_n_block<S, kMaxBlock, kAccumulate, kSubtract>(M + i, ld, cols, x, y + i);
+  switch ((rows - i) / k) {
+    case 1: gemv_n_block<S, 1, kAccumulate, kSubtract>(M + i, ld, cols, x, y + i); break;
+    case 2: gemv_n_block<S, 2, kAccumulate, kSubtract>(M + i, ld, cols, x, y + i); break;
+    case 3: gemv_n_block<S, 3, kAccumulate, kSubtract>(M + i, ld, cols, x, y + i); break;
+    case 4: gemv_n_block<S, 4, kAccumulate, kSubtract>(M + i, ld, cols, x, y + i); break;
+    case 5: gemv_n_block<S, 5, kAccumulate, kSubtract>(M + i, ld, cols, x, y + i); break;
+    case 6: gemv_n_block<S, 6, kAccumulate, kSubtract>(M + i, ld, cols, x, y + i); break;
+    case 7: gemv_n_block<S, 7, kAccumulate, kSubtract>(M + i, ld, cols, x, y + i); break;
+    default: break;
+  }
+  i += ((rows - i) / k) * k;
+  for (; i < rows; ++i) {  // rows past the last full vector
+    S acc = kAccumulate ? y[i] : S(0);
+    for (int j = 0; j < cols; ++j) {
+      if constexpr (kSubtract) {
+        acc -= M[j * ld + i] * x[j];
+      } else {
+        acc += M[j * ld + i] * x[j];
+      }
+    }
+    y[i] = acc;
+  }
+}
+
+/// y(0:4) = M(:, 0:4)' x with x held in NB registers.
+template <typename S, int NB>
+COCARRY_QP_INLINE void gemv_t_block(const S* M, int ld, int cols, const S* x, S* y) {
+  using W = Simd<S>;
+  using V = typename W::V;
+  constexpr int k = W::kWidth;
+  V xv[NB];
+  #pragma GCC unroll 16
+  for (int v = 0; v < NB; ++v) xv[v] = W::load(x + v * k);
+  int j = 0;
+  for (; j + 4 <= cols; j += 4) {
+    const S* c0 = M + j * ld;
+    const S* c1 = c0 + ld;
+    const S* c2 = c1 + ld;
+    const S* c3 = c2 + ld;
+    V a0 = xv[0] * W::load(c0), a1 = xv[0] * W::load(c1), a2 = xv[0] * W::load(c2), a3 = xv[0] * W::load(c3);
+    #pragma GCC unroll 16
+    for (int v = 1; v < NB; ++v) {
+      a0 += xv[v] * W::load(c0 + v * k);
+      a1 += xv[v] * W::load(c1 + v * k);
+      a2 += xv[v] * W::load(c2 + v * k);
+      a3 += xv[v] * W::load(c3 + v * k);
+    }
+    y[j] = W::sum(a0);
+    y[j + 1] = W::sum(a1);
+    y[j + 2] = W::sum(a2);
+    y[j + 3] = W::sum(a3);
+  }
+  for (; j < cols; ++j) {
+    const S* c = M + j * ld;
+    V a = xv[0] * W::load(c);
+    #pragma GCC unroll 16
+    for (int v = 1; v < NB; ++v) a += xv[v] * W::load(c + v * k);
+    y[j] = W::sum(a);
+  }
+}
+}  // namespace detail
+
+/// y = M' x  (y has cols entries).
 template <typename S>
 inline void mat_t_vec_ld(const S* M, int ld, int rows, int cols, const S* x, S* y) {
   if constexpr (use_simd<S>()) {
     using W = Simd<S>;
     constexpr int k = W::kWidth;
+    const int nv = rows / k;
+    if (nv >= 1 && nv <= 16 && rows == nv * k) {
+      // Common case (n a multiple of the width, up to 16 vectors): x stays in registers.
+      switch (nv) {
+        case 1: detail::gemv_t_block<S, 1>(M, ld, cols, x, y); return;
+        case 2: detail::gemv_t_block<S, 2>(M, ld, cols, x, y); return;
+        case 3: detail::gemv_t_block<S, 3>(M, ld, cols, x, y); return;
+        case 4: detail::gemv_t_block<S, 4>(M, ld, cols, x, y); return;
+        case 5: detail::gemv_t_block<S, 5>(M, ld, cols, x, y); return;
+        case 6: detail::gemv_t_block<S, 6>(M, ld, cols, x, y); return;
+        case 7: detail::gemv_t_block<S, 7>(M, ld, cols, x, y); return;
+        case 8: detail::gemv_t_block<S, 8>(M, ld, cols, x, y); return;
+        case 9: detail::gemv_t_block<S, 9>(M, ld, cols, x, y); return;
+        case 10: detail::gemv_t_block<S, 10>(M, ld, cols, x, y); return;
+        case 11: detail::gemv_t_block<S, 11>(M, ld, cols, x, y); return;
+        case 12: detail::gemv_t_block<S, 12>(M, ld, cols, x, y); return;
+        default: break;
+      }
+    }
     int j = 0;
     for (; j + 4 <= cols; j += 4) {
       const S* c0 = M + j * ld;
@@ -206,29 +370,24 @@ inline void mat_t_vec_ld(const S* M, int ld, int rows, int cols, const S* x, S* 
   }
 }
 
-/// y -= M x  (y has rows entries): four columns per pass over y.
+/// y -= M x  (y has rows entries).
 template <typename S>
 inline void mat_vec_sub_ld(const S* M, int ld, int rows, int cols, const S* x, S* y) {
   if constexpr (use_simd<S>()) {
-    using W = Simd<S>;
-    constexpr int k = W::kWidth;
-    int j = 0;
-    for (; j + 4 <= cols; j += 4) {
-      const S* c0 = M + j * ld;
-      const S* c1 = c0 + ld;
-      const S* c2 = c1 + ld;
-      const S* c3 = c2 + ld;
-      const S s0 = x[j], s1 = x[j + 1], s2 = x[j + 2], s3 = x[j + 3];
-      const typename W::V v0 = W::splat(s0), v1 = W::splat(s1), v2 = W::splat(s2), v3 = W::splat(s3);
-      int i = 0;
-      for (; i + k <= rows; i += k)
-        W::store(y + i, W::load(y + i) - (v0 * W::load(c0 + i) + v1 * W::load(c1 + i)) -
-                            (v2 * W::load(c2 + i) + v3 * W::load(c3 + i)));
-      for (; i < rows; ++i) y[i] -= (s0 * c0[i] + s1 * c1[i]) + (s2 * c2[i] + s3 * c3[i]);
-    }
-    for (; j < cols; ++j) axpy(-x[j], M + j * ld, y, rows);
+    detail::gemv_n<S, true, true>(M, ld, rows, cols, x, y);
   } else {
     for (int j = 0; j < cols; ++j) axpy(-x[j], M + j * ld, y, rows);
+  }
+}
+
+/// y = M x  (y has rows entries).
+template <typename S>
+inline void mat_vec_ld(const S* M, int ld, int rows, int cols, const S* x, S* y) {
+  if constexpr (use_simd<S>()) {
+    detail::gemv_n<S, false, false>(M, ld, rows, cols, x, y);
+  } else {
+    fill(S(0), y, rows);
+    for (int j = 0; j < cols; ++j) axpy(x[j], M + j * ld, y, rows);
   }
 }
 
@@ -241,29 +400,7 @@ inline void mat_t_vec(const S* M, int rows, int cols, const S* x, S* y) {
 /// y = M x for a block with leading dimension = rows.
 template <typename S>
 inline void mat_vec(const S* M, int rows, int cols, const S* x, S* y) {
-  fill(S(0), y, rows);
-  if (cols == 0) return;
-  if constexpr (use_simd<S>()) {
-    using W = Simd<S>;
-    constexpr int k = W::kWidth;
-    int j = 0;
-    for (; j + 4 <= cols; j += 4) {
-      const S* c0 = M + j * rows;
-      const S* c1 = c0 + rows;
-      const S* c2 = c1 + rows;
-      const S* c3 = c2 + rows;
-      const S s0 = x[j], s1 = x[j + 1], s2 = x[j + 2], s3 = x[j + 3];
-      const typename W::V v0 = W::splat(s0), v1 = W::splat(s1), v2 = W::splat(s2), v3 = W::splat(s3);
-      int i = 0;
-      for (; i + k <= rows; i += k)
-        W::store(y + i, W::load(y + i) + (v0 * W::load(c0 + i) + v1 * W::load(c1 + i)) +
-                            (v2 * W::load(c2 + i) + v3 * W::load(c3 + i)));
-      for (; i < rows; ++i) y[i] += (s0 * c0[i] + s1 * c1[i]) + (s2 * c2[i] + s3 * c3[i]);
-    }
-    for (; j < cols; ++j) axpy(x[j], M + j * rows, y, rows);
-  } else {
-    for (int j = 0; j < cols; ++j) axpy(x[j], M + j * rows, y, rows);
-  }
+  mat_vec_ld(M, rows, rows, cols, x, y);
 }
 
 /// M -= w v'  (M rows x cols with leading dimension = rows).
