@@ -79,6 +79,14 @@ CarriedObject::CarriedObject(btMultiBodyDynamicsWorld& world, const ObjectSpec& 
       break;
     }
     case ObjectKind::kPipe: {
+      if (spec.square_section) {
+        auto b = std::make_unique<btBoxShape>(btVector3(d.x() / 2, d.y() / 2, d.y() / 2));
+        shape = b.get();
+        shapes_.push_back(std::move(b));
+        const double a = d.y(), l = d.x();
+        inertia_ = Eigen::Vector3d(m * a * a / 6, m * (a * a + l * l) / 12, m * (a * a + l * l) / 12);
+        break;
+      }
       auto c = std::make_unique<btCylinderShapeX>(btVector3(d.x() / 2, d.y() / 2, d.y() / 2));
       shape = c.get();
       shapes_.push_back(std::move(c));

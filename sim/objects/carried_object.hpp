@@ -22,6 +22,9 @@ struct ObjectSpec {
   Eigen::Vector3d size{0.4, 0.3, 0.3};      ///< [m] box/stretcher/table top: x y z; bucket: diameter, -, height; pipe: length, diameter, -
   double table_height = 0.75;               ///< [m] table only: floor to top
   double friction = 0.8;
+  /// Pipe only: square section (a beam / long box, SCENARIOS.md pipe-shoulder) instead of round;
+  /// a beam lies still on a flat shoulder where a cylinder would roll off.
+  bool square_section = false;
   /// Handle frames in the object frame: "robot_right", "robot_left", "human" (others allowed).
   std::map<std::string, Eigen::Isometry3d> handles;
 };

@@ -146,6 +146,9 @@ void parse_object(Section s, Scenario& sc) {
   sc.object.mass = s.positive("mass", sc.object.mass);
   if (s.has("size")) sc.object.size = as_vec3(s.get("size"), "object.size");
   sc.object.friction = s.positive("friction", sc.object.friction);
+  const std::string section = s.string("section", "round");
+  if (section != "round" && section != "square") fail(s.get("section"), "key 'object.section': expected round or square");
+  sc.object.square_section = section == "square";
   if (s.has("handles")) {
     Section h(s.get("handles"), "object.handles");
     for (const auto& kv : h.node()) {
@@ -167,7 +170,8 @@ void parse_object(Section s, Scenario& sc) {
     else if (type == "body") sc.grasp = GraspType::kBody;
     else if (type == "none") sc.grasp = GraspType::kNone;
     else fail(g.get("type"), "key 'object.grasp.type': expected hands, body or none");
-    sc.grasp_hands = {"right", "left"};
+    // Body grasps hold by contact: hands only take part when listed (e.g. a steadying hand).
+    sc.grasp_hands = sc.grasp == GraspType::kBody ? std::vector<std::string>{} : std::vector<std::string>{"right", "left"};
     if (g.has("hands")) {
       sc.grasp_hands.clear();
       const YAML::Node hands = g.get("hands");
