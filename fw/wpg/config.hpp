@@ -22,4 +22,13 @@ inline constexpr int kFootstepVars = 2 * kMaxFootsteps;    ///< r~: (x, y) of ea
 inline constexpr int kMaxVars = kJerkVars + kFootstepVars + kWrenchVars * kHorizon;
 inline constexpr int kZmpRows = 2 * kHorizon;             ///< eq. 13-14, local x and y per sample
 
+/// Solver workspaces kept per gait-phase offset. H and C of the MPC repeat with the step period
+/// (their footstep pattern depends only on the time since the last landing, not on the foot), so
+/// the tick at offset i of the period reuses the factorisation of the tick one period earlier
+/// (a g / bounds-only warm start). 8 = the default 0.8 s step on the 100 ms grid; a step period
+/// of P samples uses P slots when P <= kPhaseWorkspaces, else one slot (refactorise on change).
+/// Memory: one qp::Workspace plus one H and C copy per slot (see docs/wpg.md).
+inline constexpr int kPhaseWorkspaces = 8;
+static_assert(kPhaseWorkspaces >= 1, "at least one solver workspace");
+
 }  // namespace cocarry::wpg

@@ -56,8 +56,12 @@ WpgStatus Wpg<S>::init(const Settings<S>& settings, const FootPose<S>& left, con
   constant_.reset();
   linear_.reset();
   if (custom_predictor_ != nullptr) custom_predictor_->reset();
-  ws_.reset();
-  have_prev_matrices_ = false;
+  const std::int64_t step_us = st_.single_support_us + st_.double_support_us;
+  period_samples_ = 1;
+  if (step_us % kSamplePeriodUs == 0 && step_us / kSamplePeriodUs <= kPhaseWorkspaces) {
+    period_samples_ = static_cast<int>(step_us / kSamplePeriodUs);
+  }
+  reset_slots();
   swing_step_ = -1;
   qp_settings_ = qp::Settings{};
   qp_settings_.warm_start = true;
@@ -89,6 +93,22 @@ WpgStatus Wpg<S>::init(const Settings<S>& settings, const FootPose<S>& left, con
   info_.status = WpgStatus::kOk;
   return WpgStatus::kOk;
 }
+
+template <typename S>
+void Wpg<S>::reset_slots() {
+  for (PhaseSlot& sl : slots_) {
+    sl.ws.reset();
+    sl.valid = false;
+  }
+}
+
+template <typename S>
+int Wpg<S>::phase_slot_for(std::int64_t now_us) const {
+  // now_us is on the 100 ms grid of init(): the offset in the step period of this sample.
+  const std::int64_t i = (now_us - t_init_us_) / kSamplePeriodUs;
+  return static_cast<int>(i % period_samples_);
+}
+
 
 template <typename S>
 WpgStatus Wpg<S>::check_input(const WpgInput<S>& in) const {
@@ -191,34 +211,34 @@ WpgStatus Wpg<S>::plan(const WpgInput<S>& in) {
   const S T = seconds<S>(kSamplePeriodUs);
   for (int k = 0; k < kHorizon; ++k) ref.position[k] = lead_ref_ + in.velocity_ref * (T * static_cast<S>(k + 1));
 
-  assemble_mpc(st_, cd_, sc, pred_, x0, ref, qp_);
-  const int n = qp_.n;
+  // H and C change whenever the footstep pattern of the horizon shifts, but repeat with the
+  // step period: the slot of this phase offset holds H, C and their factorisation from one
+  // period earlier. When their inputs are equal (walking straight with a constant f_z, or
+  // standing) only g and the bounds are assembled and the solve reuses the factorisation.
+  const int slot = phase_slot_for(in.now_us);
+  PhaseSlot& ps = slots_[slot];
+  last_slot_ = slot;
+  info_.phase_slot = slot;
+  const MatrixInputs<S> inputs = MatrixInputs<S>::of(cd_, sc);
+  const bool reuse = st_.reuse_factorisations && ps.valid && ps.inputs == inputs;
+  assemble_mpc(st_, cd_, sc, pred_, x0, ref, ps.qp, reuse ? Assembly::kVectorsOnly : Assembly::kAll);
+  ps.inputs = inputs;
+  ps.valid = true;
+  const int n = ps.qp.n;
   info_.n = n;
   info_.free_footsteps = sc.used_steps;
+  info_.hessian_changed = info_.constraints_changed = !reuse;
+  const std::uint8_t change = reuse ? qp::kVectorsOnly : qp::kAllChanged;
 
-  // Tell the solver what changed: H and S_z change when the footstep pattern of the horizon
-  // shifts, stay bit-identical while standing with a constant f_z.
-  std::uint8_t change = qp::kAllChanged;
-  if (have_prev_matrices_ && H_prev_.rows() == n && C_prev_.cols() == n) {
-    info_.hessian_changed = !(H_prev_ == qp_.H);
-    info_.constraints_changed = !(C_prev_ == qp_.C);
-    change = static_cast<std::uint8_t>((info_.hessian_changed ? qp::kHessianChanged : 0) |
-                                       (info_.constraints_changed ? qp::kConstraintsChanged : 0));
-  }
-  if (change != qp::kVectorsOnly) {
-    if (info_.hessian_changed) H_prev_ = qp_.H;
-    if (info_.constraints_changed) C_prev_ = qp_.C;
-  }
-  have_prev_matrices_ = true;
-
-  const qp::QpStatus qs = qp::solve(qp_, qp_settings_, ws_, sol_, qp_info_, change);
+  const qp::QpStatus qs = qp::solve(ps.qp, qp_settings_, ps.ws, sol_, qp_info_, change);
+  info_.factorisation_reused = qp_info_.factorisation_reused;
   info_.qp_status = qs;
   info_.qp_iterations = qp_info_.iterations;
   if (qs != qp::QpStatus::kOptimal) {
     status = qs == qp::QpStatus::kInfeasible ? WpgStatus::kInfeasible : WpgStatus::kSolverFailure;
-    // The stored factorisation may describe a failed problem: the next solve starts cold.
-    ws_.reset();
-    have_prev_matrices_ = false;
+    // The stored factorisation may describe a failed problem: this slot's next solve is cold.
+    ps.ws.reset();
+    ps.valid = false;
     last_status_ = info_.status = status;
     return status;
   }

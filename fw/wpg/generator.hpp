@@ -42,6 +42,8 @@ struct PlanInfo {
   bool hessian_changed{true};
   bool constraints_changed{true};
   bool zmp_rows_rebuilt{false};
+  int phase_slot{0};         ///< solver workspace used (gait-phase offset, config.hpp)
+  bool factorisation_reused{false};  ///< the slot's H and C matched: g / bounds-only solve
 };
 
 template <typename S>
@@ -70,8 +72,9 @@ class Wpg {
   const Plan<S>& current_plan() const { return plans_.front(); }
   const Settings<S>& settings() const { return st_; }
   const GaitTiming& timing() const { return timing_; }
-  const Problem& problem() const { return qp_; }
+  const Problem& problem() const { return slots_[last_slot_].qp; }  ///< QP of the last plan()
   const Solution& solution() const { return sol_; }
+  int phase_slots_in_use() const { return period_samples_; }
   WpgStatus last_status() const { return last_status_; }
 
  private:
@@ -104,11 +107,20 @@ class Wpg {
   LinearPredictor<S> linear_{};
   ForcePredictor<S>* custom_predictor_{nullptr};
 
-  Problem qp_{};
-  typename Problem::MatrixH H_prev_{};
-  typename Problem::MatrixC C_prev_{};
-  bool have_prev_matrices_{false};
-  Workspace ws_{};
+  /// One QP stream per gait-phase offset: the problem (its H and C), what they were assembled
+  /// from, and the workspace holding their factorisation and the last active set.
+  struct PhaseSlot {
+    Problem qp{};
+    Workspace ws{};
+    MatrixInputs<S> inputs{};
+    bool valid{false};  ///< qp's H and C belong to `inputs` and ws holds their factorisation
+  };
+  int phase_slot_for(std::int64_t now_us) const;
+  void reset_slots();
+
+  PhaseSlot slots_[kPhaseWorkspaces]{};
+  int last_slot_{0};
+  int period_samples_{1};  ///< slots in use: the step period in MPC samples, or 1
   Solution sol_{};
   PlanBuffer<S> plans_{};
 

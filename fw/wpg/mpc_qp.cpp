@@ -4,13 +4,14 @@ namespace cocarry::wpg {
 
 namespace {
 
-/// H += w a a' (lower triangle), g += w b a.
+/// H += w a a' (lower triangle, unless only the vectors are assembled), g += w b a.
 template <typename S>
-void accumulate(const SparseRow<S>& r, S w, MpcProblem<S>& qp) {
+void accumulate(const SparseRow<S>& r, S w, bool matrices, MpcProblem<S>& qp) {
   for (int a = 0; a < r.nnz; ++a) {
     const int ia = r.idx[a];
     const S wa = w * r.val[a];
     qp.g(ia) += wa * r.constant;
+    if (!matrices) continue;
     // Each unordered pair once, written to the lower triangle (indices are distinct).
     for (int b = 0; b < a; ++b) {
       const int ib = r.idx[b];
@@ -36,11 +37,16 @@ SparseRow<S> com_combination(const Condensing<S>& cd, int k, int axis, const Axi
 template <typename S>
 void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule<S>& sc,
                   const WrenchPrediction<S>& pred, const AxisState<S> (&x0)[2], const TrackingReference<S>& ref,
-                  MpcProblem<S>& qp) {
+                  MpcProblem<S>& qp, Assembly part) {
   VarLayout lay;
   lay.wrench = st.mode == Mode::kLeaderWithWrench;
   const int n = lay.n();
-  qp.resize(n, 0, kZmpRows);
+  const bool matrices = part == Assembly::kAll || qp.n != n || qp.m != kZmpRows;
+  if (matrices) {
+    qp.resize(n, 0, kZmpRows);
+  } else {
+    qp.g.setZero(n);  // every bound below is rewritten
+  }
 
   // Standard WPG: no wrench at all (Sect. 3.2.2).
   WrenchPrediction<S> none;
@@ -52,7 +58,7 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
 
   // w2 ||u~||^2 (eq. 11).
   for (int i = 0; i < kJerkVars; ++i) {
-    qp.H(i, i) += st.w_jerk;
+    if (matrices) qp.H(i, i) += st.w_jerk;
     qp.set_var_range(i, -st.max_jerk, st.max_jerk);
   }
 
@@ -60,15 +66,17 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
     const SparseRow<S> ex = cd.zmp_relative_row(k, 0, x0, sc, wrench, lay.wrench);
     const SparseRow<S> ey = cd.zmp_relative_row(k, 1, x0, sc, wrench, lay.wrench);
     // w3 ||z~||^2 (eq. 12).
-    accumulate(ex, st.w_zmp, qp);
-    accumulate(ey, st.w_zmp, qp);
+    accumulate(ex, st.w_zmp, matrices, qp);
+    accumulate(ey, st.w_zmp, matrices, qp);
     // eq. 14 in the local frame of the support foot.
     const Eigen::Matrix<S, 2, 2> R = rot2(sc.sample[k].yaw);
     const SampleFrame<S>& fr = sc.sample[k];
     for (int a = 0; a < 2; ++a) {
       const int row = 2 * k + a;
-      for (int i = 0; i < ex.nnz; ++i) qp.C(row, ex.idx[i]) += R(0, a) * ex.val[i];
-      for (int i = 0; i < ey.nnz; ++i) qp.C(row, ey.idx[i]) += R(1, a) * ey.val[i];
+      if (matrices) {
+        for (int i = 0; i < ex.nnz; ++i) qp.C(row, ex.idx[i]) += R(0, a) * ex.val[i];
+        for (int i = 0; i < ey.nnz; ++i) qp.C(row, ey.idx[i]) += R(1, a) * ey.val[i];
+      }
       const S c = R(0, a) * ex.constant + R(1, a) * ey.constant;
       qp.set_row_range(row, fr.lo(a) - c, fr.hi(a) - c);
     }
@@ -95,7 +103,7 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
           break;
         }
       }
-      accumulate(r, axis == 0 ? st.w_track : st.w_track * st.w_track_lateral, qp);
+      accumulate(r, axis == 0 ? st.w_track : st.w_track * st.w_track_lateral, matrices, qp);
     }
   }
 
@@ -104,7 +112,7 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
     const PlannedFootstep<S>& f = sc.step[j];
     for (int c = 0; c < 2; ++c) {
       const int i = VarLayout::step(j, c);
-      qp.H(i, i) += st.w_footstep;
+      if (matrices) qp.H(i, i) += st.w_footstep;
       qp.g(i) -= st.w_footstep * f.nominal(c);
       // A footstep no sample refers to is decoupled from every other term: its optimum is its
       // nominal value exactly, and its bounds stay inactive (no active-set work for it).
@@ -118,7 +126,7 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
       for (int c = 0; c < kWrenchVars; ++c) {
         const int i = VarLayout::wrench_var(k, c);
         const bool force = c < 2;
-        qp.H(i, i) += force ? st.w_wrench_force : st.w_wrench_torque;
+        if (matrices) qp.H(i, i) += force ? st.w_wrench_force : st.w_wrench_torque;
         const S lim = force ? st.wrench_force_max : st.wrench_torque_max;
         qp.set_var_range(i, -lim, lim);
       }
@@ -126,6 +134,7 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
   }
 
   // Mirror the lower triangle (the solver reads the lower one; tests and tools read both).
+  if (!matrices) return;
   for (int c = 0; c < n; ++c) {
     for (int r = c + 1; r < n; ++r) qp.H(c, r) = qp.H(r, c);
   }
@@ -133,9 +142,9 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
 
 template void assemble_mpc<double>(const Settings<double>&, const Condensing<double>&, const Schedule<double>&,
                                    const WrenchPrediction<double>&, const AxisState<double> (&)[2],
-                                   const TrackingReference<double>&, MpcProblem<double>&);
+                                   const TrackingReference<double>&, MpcProblem<double>&, Assembly);
 template void assemble_mpc<float>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
                                   const WrenchPrediction<float>&, const AxisState<float> (&)[2],
-                                  const TrackingReference<float>&, MpcProblem<float>&);
+                                  const TrackingReference<float>&, MpcProblem<float>&, Assembly);
 
 }  // namespace cocarry::wpg

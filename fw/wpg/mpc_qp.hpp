@@ -29,19 +29,63 @@ struct TrackingReference {
   Vec2<S> anchor{Vec2<S>::Zero()};          ///< follower: rest position of the stiffness K
 };
 
+/// Everything H and C depend on besides the Settings (fixed after init): the eq. 7 coefficients
+/// of each sample (Z_u and the wrench columns), the footstep each sample's ZMP refers to and the
+/// yaws of the frames (rotations of the rows and of the footstep chain). x0, the references, the
+/// predicted wrench and the bounds only enter g and the row / variable bounds.
+template <typename S>
+struct MatrixInputs {
+  ZmpCoefficients<S> coef[kHorizon]{};
+  std::int8_t footstep[kHorizon]{};
+  S sample_yaw[kHorizon]{};
+  S step_yaw[kMaxFootsteps + 1]{};  ///< [0]: footstep 0 (known), then the planned yaws
+
+  static MatrixInputs of(const Condensing<S>& cd, const Schedule<S>& sc) {
+    MatrixInputs m;
+    for (int k = 0; k < kHorizon; ++k) {
+      m.coef[k] = cd.coefficients(k);
+      m.footstep[k] = sc.sample[k].footstep;
+      m.sample_yaw[k] = sc.sample[k].yaw;
+    }
+    m.step_yaw[0] = sc.foot0_pose.yaw;
+    for (int j = 1; j <= kMaxFootsteps; ++j) m.step_yaw[j] = sc.step[j].yaw;
+    return m;
+  }
+  bool operator==(const MatrixInputs& o) const {
+    for (int k = 0; k < kHorizon; ++k) {
+      if (coef[k].zeta != o.coef[k].zeta || coef[k].beta != o.coef[k].beta || coef[k].gamma != o.coef[k].gamma ||
+          footstep[k] != o.footstep[k] || sample_yaw[k] != o.sample_yaw[k]) {
+        return false;
+      }
+    }
+    for (int j = 0; j <= kMaxFootsteps; ++j) {
+      if (step_yaw[j] != o.step_yaw[j]) return false;
+    }
+    return true;
+  }
+};
+
+/// What assemble_mpc() writes.
+enum class Assembly : std::uint8_t {
+  kAll = 0,          ///< resize, H, C, g and every bound
+  kVectorsOnly = 1,  ///< g and the bounds only: `qp` already holds H and C of equal MatrixInputs
+};
+
 /// Fills `qp` (resized to the mode's n and 2N rows). Writes every entry it uses, so the result
-/// is bit-identical for identical inputs (the caller detects unchanged H and C).
+/// is bit-identical for identical inputs. With Assembly::kVectorsOnly, H and C are left as they
+/// are (the caller guarantees they were assembled from equal MatrixInputs and the same Settings)
+/// and only the O(nnz) work per row remains (no O(nnz^2) Hessian products, no zeroing).
 template <typename S>
 void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule<S>& sc,
                   const WrenchPrediction<S>& pred, const AxisState<S> (&x0)[2], const TrackingReference<S>& ref,
-                  MpcProblem<S>& qp);
+                  MpcProblem<S>& qp, Assembly part = Assembly::kAll);
 
 extern template void assemble_mpc<double>(const Settings<double>&, const Condensing<double>&,
                                           const Schedule<double>&, const WrenchPrediction<double>&,
                                           const AxisState<double> (&)[2], const TrackingReference<double>&,
-                                          MpcProblem<double>&);
+                                          MpcProblem<double>&, Assembly);
 extern template void assemble_mpc<float>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
                                          const WrenchPrediction<float>&, const AxisState<float> (&)[2],
-                                         const TrackingReference<float>&, MpcProblem<float>&);
+                                         const TrackingReference<float>&, MpcProblem<float>&, Assembly);
 
 }  // namespace cocarry::wpg

@@ -75,6 +75,11 @@ struct Settings {
 
   S max_jerk{S(50)};        ///< |CoM jerk| bound [m/s^3] (simple bounds on u~)
 
+  /// Reuse H, C and their factorisation from the gait-phase slot when their inputs are equal
+  /// (config.hpp kPhaseWorkspaces). false: assemble everything and refactorise every tick (the
+  /// reference the tests compare the fast path with).
+  bool reuse_factorisations{true};
+
   // Follower impedance (eq. 17), per axis x, y.
   S imp_mass[2]{S(0), S(0)};        ///< M [kg]
   S imp_damping[2]{S(200), S(200)};  ///< B [N s/m]

@@ -21,3 +21,6 @@ endif()
 cocarry_add_test(wpg_scalar_predictor_test
   SOURCES scalar_predictor_test.cpp
   DEPS cocarry_wpg)
+cocarry_add_test(wpg_phase_reuse_test
+  SOURCES phase_reuse_test.cpp
+  DEPS cocarry_wpg)

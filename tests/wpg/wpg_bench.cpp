@@ -23,6 +23,7 @@ void BM_WpgTick(benchmark::State& state) {
   std::vector<int> its;
   std::uint64_t allocs = 0, ticks = 0;
   int failures = 0;
+  std::uint64_t reused = 0;
   w::WpgReference<double> ref;
   std::int64_t t = 0;
   g_wpg.init(st, {0.0, 0.095, 0.0}, {0.0, -0.095, 0.0}, 0);
@@ -46,6 +47,7 @@ void BM_WpgTick(benchmark::State& state) {
     state.SetIterationTime(dt);
     us.push_back(dt * 1e6);
     its.push_back(g_wpg.info().qp_iterations);
+    reused += g_wpg.info().factorisation_reused;
     for (int i = 0; i < 20; ++i) g_wpg.sample(t + i * w::kTickUs, ref);  // the 5 ms ticks in between
     t += w::kSamplePeriodUs;
   }
@@ -60,6 +62,7 @@ void BM_WpgTick(benchmark::State& state) {
   state.counters["n"] = g_wpg.info().n;
   state.counters["allocs_per_tick"] = static_cast<double>(allocs) / static_cast<double>(ticks);
   state.counters["failures"] = failures;
+  state.counters["reused_pct"] = 100.0 * static_cast<double>(reused) / static_cast<double>(ticks);
 }
 
 }  // namespace
