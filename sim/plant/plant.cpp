@@ -182,6 +182,12 @@ bool Plant::attached(int id) const {
   return id >= 0 && id < static_cast<int>(attachments_.size()) && attachments_[static_cast<std::size_t>(id)].any() != nullptr;
 }
 
+Eigen::Vector3d Plant::attachment_point(int id) const {
+  if (!attached(id)) return Eigen::Vector3d::Zero();
+  const Attachment& a = attachments_[static_cast<std::size_t>(id)];
+  return (to_eigen(robot_.collider(a.body)->getWorldTransform()) * a.frame_in_com).translation();
+}
+
 void Plant::update_limits() {
   const double m = settings_.limit_activation_margin;
   for (std::size_t i = 0; i < robot_.limits.size(); ++i) {

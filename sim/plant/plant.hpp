@@ -105,6 +105,8 @@ class Plant {
   int attach(int body, btMultiBody* other, int other_link, const Eigen::Isometry3d& at_world, bool weld = true);
   void detach(int id);
   bool attached(int id) const;
+  /// World position of an attachment's pivot (robot side); zero if `id` is not attached.
+  Eigen::Vector3d attachment_point(int id) const;
 
   /// Called before each Bullet step with the plant (e.g. the human partner's forces).
   void add_pre_step(std::function<void(Plant&)> hook) { hooks_.push_back(std::move(hook)); }

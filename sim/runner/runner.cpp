@@ -238,7 +238,7 @@ void Runner::try_grasp() {
     }
     // The first hand welds; a second hand on the same rigid object holds by a point grasp (the weld
     // already fixes the object's orientation: a second weld only over-constrains the loop).
-    const bool weld = grasp_ids_.empty() || !sc_.point_second_hand;
+    const bool weld = grasp_ids_.empty() ? !sc_.point_first_hand : !sc_.point_second_hand;
     grasp_ids_.push_back(p.attach(p.ft_body(right ? kFtRightHand : kFtLeftHand), object_->body(), -1, palm, weld));
   }
 }

@@ -79,6 +79,8 @@ class Runner {
   const Scenario& scenario() const { return sc_; }
   const hal::SensorFrame& last_frame() const { return frame_; }
   const std::vector<double>& initial_posture() const { return q0_; }
+  /// Plant attachment ids of the hand grasps made, in the order of the scenario's hands.
+  const std::vector<int>& grasp_ids() const { return grasp_ids_; }
   double time() const { return plant_->time(); }
 
  private:

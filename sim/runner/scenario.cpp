@@ -185,6 +185,9 @@ void parse_object(Section s, Scenario& sc) {
     sc.grasp_time = g.non_negative("time", 0.0);
     sc.grasp_capture = g.positive("capture_distance", sc.grasp_capture);
     sc.point_second_hand = g.string("second_hand", "point") == "point";
+    const std::string first = g.string("first_hand", "weld");
+    if (first != "weld" && first != "point") fail(g.get("first_hand"), "key 'object.grasp.first_hand': expected weld or point");
+    sc.point_first_hand = first == "point";
     g.finish();
   }
   for (const auto& h : sc.grasp_hands)

@@ -32,6 +32,7 @@ struct Scenario {
   std::vector<std::string> grasp_hands;  ///< "right", "left"
   double grasp_time = 0.0;               ///< [s] the squeeze completes (object held still before)
   bool point_second_hand = true;        ///< second hand: point grasp (true) or a second weld
+  bool point_first_hand = false;        ///< first hand: weld (false) or point grasp (force only: statically determinate loads)
   double grasp_capture = 0.06;           ///< [m] a hand farther than this from its handle fails to grasp
   bool object_pose_given = false;
   Eigen::Vector3d object_position = Eigen::Vector3d::Zero();
