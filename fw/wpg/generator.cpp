@@ -1,6 +1,7 @@
 #include "fw/wpg/generator.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace cocarry::wpg {
 
@@ -97,7 +98,12 @@ WpgStatus Wpg<S>::init(const Settings<S>& settings, const FootPose<S>& left, con
 template <typename S>
 void Wpg<S>::reset_slots() {
   for (PhaseSlot& sl : slots_) {
+    // Write every byte once here (init is not real-time): on a host with virtual memory the
+    // first touch of a page faults, and doing that during the first step period of the walk
+    // would add tens of us to those ticks. Zero bytes are a valid empty problem / workspace.
+    std::memset(static_cast<void*>(&sl.ws), 0, sizeof(sl.ws));
     sl.ws.reset();
+    sl.qp.resize(kMaxVars, 0, kZmpRows);
     sl.valid = false;
   }
 }

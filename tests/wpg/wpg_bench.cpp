@@ -2,6 +2,7 @@
 // walk. Reports median / p99 / max [us], QP iterations and heap allocations per tick.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -13,14 +14,22 @@ namespace w = cocarry::wpg;
 
 namespace {
 
+/// CPU time of this thread [s]: excludes the time the VM or the scheduler took the core away.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 w::Wpg<double> g_wpg;
 
 void BM_WpgTick(benchmark::State& state) {
   const w::Mode mode = static_cast<w::Mode>(state.range(0));
   w::Settings<double> st = w::Settings<double>::for_mode(mode);
   const std::int64_t walk_us = st.initial_double_support_us + 40 * (st.single_support_us + st.double_support_us);
-  std::vector<double> us;
+  std::vector<double> us, cpu_us;
   std::vector<int> its;
+  std::vector<double> full_us;  // ticks that assembled and factorised H and C (no slot reuse)
   std::uint64_t allocs = 0, ticks = 0;
   int failures = 0;
   std::uint64_t reused = 0;
@@ -37,10 +46,13 @@ void BM_WpgTick(benchmark::State& state) {
     in.velocity_ref = Eigen::Vector2d(mode == w::Mode::kFollower ? 0.0 : 0.1, 0.0);
     in.force = Eigen::Vector3d(mode == w::Mode::kFollower ? 20.0 : 0.0, 0.0, mode == w::Mode::kStandard ? 0.0 : -100.0);
     cocarry::testing::AllocationCounter counter;
+    const double ca = thread_cpu_s();
     const auto a = std::chrono::steady_clock::now();
     const w::WpgStatus s = g_wpg.plan(in);
     const auto b = std::chrono::steady_clock::now();
+    const double cb = thread_cpu_s();
     allocs += counter.allocations();
+    cpu_us.push_back((cb - ca) * 1e6);
     ++ticks;
     failures += s != w::WpgStatus::kOk;
     const double dt = std::chrono::duration<double>(b - a).count();
@@ -48,11 +60,16 @@ void BM_WpgTick(benchmark::State& state) {
     us.push_back(dt * 1e6);
     its.push_back(g_wpg.info().qp_iterations);
     reused += g_wpg.info().factorisation_reused;
+    if (!g_wpg.info().factorisation_reused) full_us.push_back(dt * 1e6);
     for (int i = 0; i < 20; ++i) g_wpg.sample(t + i * w::kTickUs, ref);  // the 5 ms ticks in between
     t += w::kSamplePeriodUs;
   }
   std::sort(us.begin(), us.end());
   std::sort(its.begin(), its.end());
+  std::sort(cpu_us.begin(), cpu_us.end());
+  state.counters["cpu_median_us"] = cpu_us[cpu_us.size() / 2];
+  state.counters["cpu_p99_us"] = cpu_us[static_cast<std::size_t>(0.99 * static_cast<double>(cpu_us.size() - 1))];
+  state.counters["cpu_max_us"] = cpu_us.back();
   auto pct = [&](double p) { return us[static_cast<std::size_t>(p * static_cast<double>(us.size() - 1))]; };
   state.counters["median_us"] = pct(0.5);
   state.counters["p99_us"] = pct(0.99);
@@ -62,6 +79,9 @@ void BM_WpgTick(benchmark::State& state) {
   state.counters["n"] = g_wpg.info().n;
   state.counters["allocs_per_tick"] = static_cast<double>(allocs) / static_cast<double>(ticks);
   state.counters["failures"] = failures;
+  std::sort(full_us.begin(), full_us.end());
+  state.counters["full_median_us"] = full_us.empty() ? 0.0 : full_us[full_us.size() / 2];
+  state.counters["full_max_us"] = full_us.empty() ? 0.0 : full_us.back();
   state.counters["reused_pct"] = 100.0 * static_cast<double>(reused) / static_cast<double>(ticks);
 }
 

@@ -1,6 +1,9 @@
 // cocarry-wpg: runs one WPG scenario on the host and writes a CSV and a JSON summary.
 //   cocarry-wpg --mode standard|leader|leader_wrench|follower [--force fx,fy,fz] [--velocity vx]
-//               [--duration s] [--stand] --out DIR
+//               [--duration s] [--stand] [--ramp s] [--stiffness k] --out DIR
+// Defaults reproduce the spec's experiments: the force builds up over --ramp (4 s), and a
+// standing leader tracks its reference with damping only (K = 0, Fig. 6: the CoM must lean
+// against the pull, which a stiffness back to the start position would resist).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +23,11 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: cocarry-wpg --mode standard|leader|leader_wrench|follower [--force fx,fy,fz]\n"
-               "                   [--velocity vx] [--duration s] [--stand] --out DIR\n");
+               "                   [--velocity vx] [--duration s] [--stand] [--ramp s] [--stiffness k]\n"
+               "                   --out DIR\n"
+               "  --ramp s       the force grows linearly to its value over s seconds (default 4; 0: step)\n"
+               "  --stiffness k  leader tracking stiffness K [1/s^2], both axes (default: 0 with --stand,\n"
+               "                 else the mode's default)\n");
   return 2;
 }
 
@@ -39,6 +46,7 @@ int main(int argc, char** argv) {
   std::string mode_s, out;
   double fx = 0, fy = 0, fz = 0, vx = 0.1, duration = 20.0;
   bool stand = false;
+  double ramp_s = 4.0, stiffness = -1.0;  // stiffness < 0: default
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -57,6 +65,16 @@ int main(int argc, char** argv) {
       const char* v = next();
       if (!v) return usage();
       duration = std::atof(v);
+    } else if (a == "--ramp") {
+      const char* v = next();
+      if (!v) return usage();
+      ramp_s = std::atof(v);
+      if (!(ramp_s >= 0)) return usage();
+    } else if (a == "--stiffness") {
+      const char* v = next();
+      if (!v) return usage();
+      stiffness = std::atof(v);
+      if (!(stiffness >= 0)) return usage();
     } else if (a == "--stand") {
       stand = true;
     } else if (a == "--out") {
@@ -78,12 +96,16 @@ int main(int argc, char** argv) {
   wt::WalkScenario sc;
   sc.settings = w::Settings<double>::for_mode(mode);
   sc.settings.walk = !stand;
+  if (stiffness >= 0 || stand) {
+    const double k = stiffness >= 0 ? stiffness : 0.0;
+    sc.settings.lead_stiffness[0] = sc.settings.lead_stiffness[1] = k;
+  }
   sc.duration_s = duration;
   sc.velocity = Eigen::Vector2d(mode == w::Mode::kFollower ? 0.0 : vx, 0.0);
   sc.time_plans = true;
-  // The force builds up over 2 s (a step input cannot be absorbed while standing, see docs).
-  sc.wrench = [fx, fy, fz](double t, Eigen::Vector3d& f, Eigen::Vector3d&) {
-    const double r = std::min(1.0, t / 2.0);
+  // The force builds up over ramp_s (a step input cannot be absorbed while standing, see docs).
+  sc.wrench = [fx, fy, fz, ramp_s](double t, Eigen::Vector3d& f, Eigen::Vector3d&) {
+    const double r = ramp_s > 0 ? std::min(1.0, t / ramp_s) : 1.0;
     f = Eigen::Vector3d(fx, fy, fz) * r;
   };
   const wt::WalkLog log = wt::run_walk(sc, g_wpg);
@@ -135,6 +157,7 @@ int main(int argc, char** argv) {
   if (!js) return 1;
   std::fprintf(js, "{\n  \"mode\": \"%s\",\n  \"duration_s\": %.3f,\n  \"force\": [%.3f, %.3f, %.3f],\n", mode_s.c_str(),
                duration, fx, fy, fz);
+  std::fprintf(js, "  \"ramp_s\": %.3f,\n  \"lead_stiffness\": %.4f,\n", ramp_s, sc.settings.lead_stiffness[0]);
   std::fprintf(js, "  \"velocity_ref\": %.4f,\n  \"mean_velocity\": %.6f,\n  \"min_zmp_margin\": %.6f,\n",
                sc.velocity.x(), mean_v, min_margin);
   std::fprintf(js, "  \"final_com\": [%.6f, %.6f],\n  \"status_counts\": {", last.com_pos.x(), last.com_pos.y());
