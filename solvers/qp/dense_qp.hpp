@@ -162,7 +162,7 @@ struct Workspace {
     detail::WorkspaceView<S> v;
     v.max_n = kMaxN; v.max_eq = kMaxEq; v.max_ineq = kMaxIneq;
     v.state = &state;
-    v.Hs = Hs.data(); v.L = L.data(); v.J0 = J0.data(); v.J = J.data(); v.R = R.data();
+    v.Hs = Hs.data(); v.L = L.data(); v.J0 = J0.data(); v.J = J.data(); v.R = R.data(); v.R_inv_diag = R_inv_diag.data();
     v.As = As.data(); v.Cs = Cs.data(); v.CsT = CsT.data();
     v.col_scale = col_scale.data(); v.eq_scale = eq_scale.data(); v.row_scale = row_scale.data();
     v.x = x.data(); v.g = gs.data(); v.mult = mult.data(); v.slack = slack.data();
@@ -178,7 +178,7 @@ struct Workspace {
   std::array<S, kNN> Hs{}, L{}, J0{}, J{}, R{};
   std::array<S, kCapEq * kMaxN> As{};
   std::array<S, kCapIneq * kMaxN> Cs{}, CsT{};
-  std::array<S, kMaxN> col_scale{}, x{}, gs{}, mult{}, d{}, z{}, r{}, t{}, rhs{};
+  std::array<S, kMaxN> R_inv_diag{}, col_scale{}, x{}, gs{}, mult{}, d{}, z{}, r{}, t{}, rhs{};
   std::array<S, kCapEq> eq_scale{};
   std::array<S, kCapIneq> row_scale{};
   std::array<S, kCapIneq + kMaxN> slack{}, lo{}, hi{}, mlo{}, mhi{}, viol{};

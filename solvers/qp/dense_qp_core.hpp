@@ -59,6 +59,7 @@ struct WorkspaceView {
   S* J0 = nullptr;  ///< L^-T (n*n column-major)
   S* J = nullptr;   ///< L^-T Q (n*n column-major)
   S* R = nullptr;   ///< upper triangular (n*n column-major, q x q used)
+  S* R_inv_diag = nullptr;  ///< n: 1 / R_jj (0 where |R_jj| <= tiny), kept with R
   S* As = nullptr;  ///< scaled equality rows (max_eq*n)
   S* Cs = nullptr;  ///< scaled general rows (max_ineq*n)
   S* CsT = nullptr; ///< the same transposed: column-major m x n, leading dimension m (for C~ x~)

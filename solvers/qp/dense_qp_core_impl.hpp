@@ -51,6 +51,11 @@ class GoldfarbIdnani {
  private:
   static S max_s(S a, S b) { return a > b ? a : b; }
   static S abs_s(S a) { return a < S(0) ? -a : a; }
+  // 1 / R_jj kept beside R: the substitutions multiply (no division on their dependency chain).
+  void set_r_diag(int j, S v) {
+    w_.R[j * n_ + j] = v;
+    w_.R_inv_diag[j] = abs_s(v) > tiny_ ? S(1) / v : S(0);
+  }
 
   // --- input checks and scaling ----------------------------------------------------------
   bool sizes_ok() const;
@@ -153,9 +158,14 @@ QpStatus GoldfarbIdnani<S>::factorise() {
   S* row = w_.t;
   for (int j = 0; j < n; ++j) {
     S* Lj = L + j * n;
-    kernels::copy(Hs + j * n + j, Lj + j, n - j);
     for (int k = 0; k < j; ++k) row[k] = L[k * n + j];
-    kernels::mat_vec_sub_ld(L + j, n, n - j, j, row, Lj + j);
+    // The GEMV starts at the vector boundary j0 <= j so that its rows need no scalar tail
+    // (n a multiple of the width): rows j0..j-1 are computed into scratch and discarded.
+    const int j0 = j - j % kernels::kRowAlign<S>;
+    S* col = w_.e;  // 4 n scratch, free during the factorisation
+    kernels::copy(Hs + j * n + j0, col, n - j0);
+    kernels::mat_vec_sub_ld(L + j0, n, n - j0, j, row, col);
+    kernels::copy(col + (j - j0), Lj + j, n - j);
     const S pivot = Lj[j];
     if (!(pivot > tol_pd_ * Hs[j * n + j]) || !(pivot > tiny_)) return QpStatus::kNotPositiveDefinite;
     // Smallest relative pivot: about 1 / cond(Hs), decides whether to refine (run()).
@@ -173,7 +183,10 @@ QpStatus GoldfarbIdnani<S>::factorise() {
     const S inv = S(1) / L[i * n + i];  // L_ii > 0 checked above
     S* col = J0 + i * n;
     for (int k = 0; k < i; ++k) row[k] = L[k * n + i] * inv;
-    kernels::mat_vec_sub_ld(J0, n, i, i, row, col);
+    // Rows i..ceil(i) of the strictly lower (zero) part are included so that the GEMV has
+    // no scalar tail: J0(r, 0:i) = 0 for r >= i leaves those entries 0.
+    const int rows = kernels::round_up_rows<S>(i) < n ? kernels::round_up_rows<S>(i) : n;
+    kernels::mat_vec_sub_ld(J0, n, rows, i, row, col);
     col[i] = inv;
   }
   return QpStatus::kOptimal;
@@ -306,7 +319,7 @@ bool GoldfarbIdnani<S>::add_direction(std::int32_t c, const S* d, const S* z_or_
   // New column of R: [d1; -sigma |d2|].
   S* Rq = w_.R + q * n;
   for (int i = 0; i < q; ++i) Rq[i] = d[i];
-  Rq[q] = -sigma * nrm;
+  set_r_diag(q, -sigma * nrm);
   w_.active[q] = c;
   st_.q = q + 1;
   mark(c, static_cast<std::uint8_t>(code::side(c) == 0 ? kLower : kUpper));
@@ -336,7 +349,7 @@ bool GoldfarbIdnani<S>::drop(int k) {
     const S h = mx * T::sqrt(an * an + bn * bn);
     const S c = a / h;
     const S s = b / h;
-    R[j * n + j] = h;
+    set_r_diag(j, h);
     R[j * n + j + 1] = S(0);
     for (int col = j + 1; col + 1 < q; ++col) {
       const S rj = R[col * n + j];
@@ -371,7 +384,7 @@ bool GoldfarbIdnani<S>::back_substitute(const S* rhs, S* out) const {
   for (int j = st_.q - 1; j >= 0; --j) {
     const S rjj = R[j * n + j];
     if (!(abs_s(rjj) > tiny_)) return false;
-    out[j] /= rjj;
+    out[j] *= w_.R_inv_diag[j];
     if (j > 0) kernels::axpy(-out[j], R + j * n, out, j);
   }
   return true;
@@ -384,7 +397,7 @@ bool GoldfarbIdnani<S>::forward_substitute(const S* rhs, S* out) const {
   for (int i = 0; i < st_.q; ++i) {
     const S rii = R[i * n + i];
     if (!(abs_s(rii) > tiny_)) return false;
-    out[i] = (rhs[i] - kernels::dot(R + i * n, out, i)) / rii;
+    out[i] = (rhs[i] - kernels::dot(R + i * n, out, i)) * w_.R_inv_diag[i];
   }
   return true;
 }

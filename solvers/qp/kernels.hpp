@@ -61,6 +61,22 @@ struct Simd {
   }
 };
 
+/// Row granularity of the SIMD kernels (1 for plain loops) and a count rounded up to it.
+template <typename S>
+constexpr int row_align() {
+  if constexpr (ScalarTraits<S>::kVectorise && kSimdBytes > 0) {
+    return Simd<S>::kWidth;
+  } else {
+    return 1;  // plain loops (no vector type exists for this scalar)
+  }
+}
+template <typename S>
+constexpr int kRowAlign = row_align<S>();
+template <typename S>
+constexpr int round_up_rows(int rows) {
+  return (rows + kRowAlign<S> - 1) / kRowAlign<S> * kRowAlign<S>;
+}
+
 /// The SIMD paths are taken for float/double when the target has a vector unit.
 template <typename S>
 constexpr bool use_simd() {
@@ -403,10 +419,50 @@ inline void mat_vec(const S* M, int rows, int cols, const S* x, S* y) {
   mat_vec_ld(M, rows, rows, cols, x, y);
 }
 
+namespace detail {
+/// M(block, 0:cols) -= w(block) v' with w held in NB registers.
+template <typename S, int NB>
+COCARRY_QP_INLINE void rank1_sub_block(S* M, int ld, int cols, const S* w, const S* v) {
+  using W = Simd<S>;
+  using V = typename W::V;
+  constexpr int k = W::kWidth;
+  V wv[NB];
+#pragma GCC unroll 16
+  for (int b = 0; b < NB; ++b) wv[b] = W::load(w + b * k);
+  for (int j = 0; j < cols; ++j) {
+    const V vj = W::splat(v[j]);
+    S* c = M + j * ld;
+#pragma GCC unroll 16
+    for (int b = 0; b < NB; ++b) W::store(c + b * k, W::load(c + b * k) - vj * wv[b]);
+  }
+}
+}  // namespace detail
+
 /// M -= w v'  (M rows x cols with leading dimension = rows).
 template <typename S>
 inline void rank1_sub(S* M, int rows, int cols, const S* w, const S* v) {
-  for (int j = 0; j < cols; ++j) axpy(-v[j], w, M + j * rows, rows);
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    constexpr int k = W::kWidth;
+    int i = 0;
+    for (; i + detail::kMaxBlock * k <= rows; i += detail::kMaxBlock * k)
+      detail::rank1_sub_block<S, detail::kMaxBlock>(M + i, rows, cols, w + i, v);
+    switch ((rows - i) / k) {
+      case 1: detail::rank1_sub_block<S, 1>(M + i, rows, cols, w + i, v); break;
+      case 2: detail::rank1_sub_block<S, 2>(M + i, rows, cols, w + i, v); break;
+      case 3: detail::rank1_sub_block<S, 3>(M + i, rows, cols, w + i, v); break;
+      case 4: detail::rank1_sub_block<S, 4>(M + i, rows, cols, w + i, v); break;
+      case 5: detail::rank1_sub_block<S, 5>(M + i, rows, cols, w + i, v); break;
+      case 6: detail::rank1_sub_block<S, 6>(M + i, rows, cols, w + i, v); break;
+      case 7: detail::rank1_sub_block<S, 7>(M + i, rows, cols, w + i, v); break;
+      default: break;
+    }
+    i += ((rows - i) / k) * k;
+    for (; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) M[j * rows + i] -= w[i] * v[j];
+  } else {
+    for (int j = 0; j < cols; ++j) axpy(-v[j], w, M + j * rows, rows);
+  }
 }
 
 /// Most violated side among `count` candidates: v_i = max(mlo_i (lo_i - s_i), mhi_i (s_i - hi_i))
@@ -417,27 +473,42 @@ template <typename S>
 inline int most_violated(const S* lo, const S* hi, const S* mlo, const S* mhi, const S* s, S* v, int count,
                          S threshold, int* side, S* worst) {
   if (count == 0) return -1;
+  (void)v;
   int i = 0;
   S top = threshold;
-  if constexpr (use_simd<S>()) {
-    // Pass 1 (vectorised): v = max of both sides and its largest value; pass 2: its index.
-    using W = Simd<S>;
-    typename W::V vmax = W::splat(threshold);
-    for (; i + W::kWidth <= count; i += W::kWidth) {
-      const typename W::V si = W::load(s + i);
-      const typename W::V vl = W::load(mlo + i) * (W::load(lo + i) - si);
-      const typename W::V vu = W::load(mhi + i) * (si - W::load(hi + i));
-      const typename W::V vi = vl > vu ? vl : vu;
-      W::store(v + i, vi);
-      vmax = vi > vmax ? vi : vmax;
-    }
-    for (int k = 0; k < W::kWidth; ++k)
-      if (vmax[k] > top) top = vmax[k];
-  }
   int best = -1;
-  if (top > threshold) {
-    for (int k = 0; k < i; ++k)
-      if (v[k] == top) { best = k; break; }
+  if constexpr (use_simd<S>()) {
+    // One vectorised pass: per lane the largest v_i (first one on ties) and its index, then
+    // the lanes are merged (largest value, smallest index on ties: the first index overall).
+    using W = Simd<S>;
+    using V = typename W::V;
+    constexpr int k = W::kWidth;
+    if (count >= k) {
+      V vmax = W::splat(threshold);
+      V vidx = W::splat(S(-1));
+      V cur;
+      for (int l = 0; l < k; ++l) cur[l] = static_cast<S>(l);
+      const V step = W::splat(static_cast<S>(k));
+      for (; i + k <= count; i += k) {
+        const V si = W::load(s + i);
+        const V vl = W::load(mlo + i) * (W::load(lo + i) - si);
+        const V vu = W::load(mhi + i) * (si - W::load(hi + i));
+        const V vi = vl > vu ? vl : vu;
+        const auto better = vi > vmax;
+        vmax = better ? vi : vmax;
+        vidx = better ? cur : vidx;
+        cur += step;
+      }
+      S best_idx = S(-1);
+      for (int l = 0; l < k; ++l) {
+        if (vidx[l] < S(0)) continue;
+        if (vmax[l] > top || (vmax[l] == top && best_idx >= S(0) && vidx[l] < best_idx)) {
+          top = vmax[l];
+          best_idx = vidx[l];
+        }
+      }
+      if (best_idx >= S(0)) best = static_cast<int>(best_idx);
+    }
   }
   for (; i < count; ++i) {
     const S vl = mlo[i] * (lo[i] - s[i]);
@@ -454,7 +525,19 @@ inline int most_violated(const S* lo, const S* hi, const S* mlo, const S* mhi, c
 /// Plane rotation of two vectors: (a, b) <- (c a + s b, -s a + c b).
 template <typename S>
 inline void rotate(S c, S s, S* a, S* b, int n) {
-  for (int i = 0; i < n; ++i) {
+  int i = 0;
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    const typename W::V vc = W::splat(c);
+    const typename W::V vs = W::splat(s);
+    for (; i + W::kWidth <= n; i += W::kWidth) {
+      const typename W::V ai = W::load(a + i);
+      const typename W::V bi = W::load(b + i);
+      W::store(a + i, vc * ai + vs * bi);
+      W::store(b + i, vc * bi - vs * ai);
+    }
+  }
+  for (; i < n; ++i) {
     const S ai = a[i];
     const S bi = b[i];
     a[i] = c * ai + s * bi;
