@@ -17,7 +17,8 @@ int usage() {
                "  --realtime     free-running: pace the simulation to the wall clock\n"
                "  --quiet        no progress output\n"
                "  --duration S   override the scenario's duration [s]\n"
-               "exit status: 0 ok, 1 the robot fell, 2 bad usage or scenario, 3 cannot write output\n";
+               "exit status: 0 ok, 1 the robot fell, 2 bad usage or scenario, 3 cannot write output,\n"
+               "             4 stopped by the tip-over guard (the robot was being dragged over: summary.json stop_reason)\n";
   return 2;
 }
 
@@ -66,5 +67,6 @@ int main(int argc, char** argv) {
   std::ofstream(json) << s.to_json();
   if (!quiet) std::cout << s.to_json();
   std::cerr << "cocarry-sil: wrote " << csv << " and " << json << "\n";
-  return s.fell ? 1 : 0;
+  if (s.stopped) std::cerr << "cocarry-sil: " << s.stop_reason << "\n";
+  return s.fell ? 1 : s.stopped ? 4 : 0;
 }

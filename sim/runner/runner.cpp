@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 #include <ctime>
+#include <limits>
 
 namespace cocarry::sim {
 namespace {
@@ -45,6 +46,10 @@ std::string RunSummary::to_json() const {
   json_num(o, "cpu_real_time_factor", cpu_real_time_factor);
   json_num(o, "cpu_us_per_plant_step", cpu_us_per_plant_step);
   o << "  \"fell\": " << (fell ? "true" : "false") << ",\n";
+  o << "  \"stopped\": " << (stopped ? "true" : "false") << ",\n";
+  json_num(o, "stop_time_s", stop_time);
+  o << "  \"stop_reason\": \"" << stop_reason << "\",\n";
+  json_num(o, "cop_edge_margin_min_m", cop_edge_margin_min);
   json_num(o, "max_foot_drift_mm", max_foot_drift_mm);
   json_num(o, "robot_weight_N", weight);
   json_num(o, "ankle_fz_sum_N", ankle_fz_sum);
@@ -325,6 +330,33 @@ void Runner::log_row(RunLog& log) const {
   log.add_row(std::move(r));
 }
 
+double Runner::cop_edge_margin() const {
+  const Plant& p = *plant_;
+  // Net ground wrench about the world origin; the CoP on z = 0 is where its horizontal moment vanishes.
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+  for (int site : {kFtRightFoot, kFtLeftFoot}) {
+    const Wrench w = p.ft_world(site);
+    f += w.f;
+    n += w.n + p.frame_pose(p.settings().ft_frames[static_cast<std::size_t>(site)]).translation().cross(w.f);
+  }
+  if (f.z() < 1.0) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d cop(-n.y() / f.z(), n.x() / f.z());
+  // Support rectangle: bounding box of both soles' corners (feet side by side, as the posture hold stands).
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = -lo;
+  for (const auto& foot : p.settings().build.feet) {
+    const FrameDesc* fr = p.description().frame(foot.body);
+    if (!fr) continue;
+    const Eigen::Isometry3d T = p.robot().body_pose(fr->body) * fr->pose;
+    for (int cx = -1; cx <= 1; cx += 2)
+      for (int cy = -1; cy <= 1; cy += 2) {
+        const Eigen::Vector3d c = T * (foot.sole_center + Eigen::Vector3d(cx * foot.size.x() / 2, cy * foot.size.y() / 2, 0));
+        lo = lo.cwiseMin(c.head<2>());
+        hi = hi.cwiseMax(c.head<2>());
+      }
+  }
+  return std::min({cop.x() - lo.x(), hi.x() - cop.x(), cop.y() - lo.y(), hi.y() - cop.y()});
+}
+
 RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   RunSummary sum;
   sum.scenario = sc_.name;
@@ -354,6 +386,24 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
     sum.max_foot_drift_mm = std::max({sum.max_foot_drift_mm, 1e3 * (p.frame_pose("rfsensor").translation() - rf0).norm(),
                                       1e3 * (p.frame_pose("lfsensor").translation() - lf0).norm()});
     if (human_) sum.human_force_max = std::max(sum.human_force_max, human_->last_wrench().f.norm());
+    const double margin = cop_edge_margin();
+    if (k == 0 || margin < sum.cop_edge_margin_min) sum.cop_edge_margin_min = margin;
+    if (sc_.guard && !sum.fell) {
+      char buf[160] = "";
+      if (margin < sc_.guard_cop_margin)
+        std::snprintf(buf, sizeof buf, "dragged: centre of pressure %.1f mm from the support edge at t = %.3f s (partner force %.1f N)",
+                      1e3 * margin, t, human_ ? human_->last_wrench().f.norm() : 0.0);
+      else if (sum.max_foot_drift_mm > 1e3 * sc_.guard_max_foot_slip)
+        std::snprintf(buf, sizeof buf, "dragged: a foot slid %.1f mm at t = %.3f s (partner force %.1f N)", sum.max_foot_drift_mm, t,
+                      human_ ? human_->last_wrench().f.norm() : 0.0);
+      if (buf[0]) {
+        sum.stopped = true;
+        sum.stop_time = t;
+        sum.stop_reason = buf;
+        if (log) log_row(*log);
+        break;
+      }
+    }
     if (t > sc_.duration - 1.0 + 1e-9) {
       ankle_acc += p.ft_world(kFtRightFoot).f.z() + p.ft_world(kFtLeftFoot).f.z();
       wrist_acc += p.ft_world(kFtRightHand).f.z() + p.ft_world(kFtLeftHand).f.z();
@@ -376,8 +426,8 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   sum.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   sum.cpu_time = cpu_now() - cpu0;
   sum.duration = p.time();
-  sum.ticks = ticks;
-  sum.plant_steps = ticks * kStepsPerTick;
+  sum.ticks = std::lround(sum.duration / 0.005);
+  sum.plant_steps = sum.ticks * kStepsPerTick;
   sum.real_time_factor = sum.wall_time > 0 ? sum.duration / sum.wall_time : 0;
   sum.us_per_plant_step = 1e6 * sum.wall_time / static_cast<double>(std::max(1L, sum.plant_steps));
   sum.cpu_real_time_factor = sum.cpu_time > 0 ? sum.duration / sum.cpu_time : 0;

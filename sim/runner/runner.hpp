@@ -45,6 +45,10 @@ struct RunSummary {
   double cpu_real_time_factor = 0;  ///< simulated / CPU time
   double cpu_us_per_plant_step = 0;
   bool fell = false;
+  bool stopped = false;           ///< the tip-over guard ended the run early ("dragged"): see stop_reason
+  double stop_time = 0;           ///< [s] simulated time the guard fired
+  std::string stop_reason;
+  double cop_edge_margin_min = 0; ///< [m] smallest distance of the feet's centre of pressure to the support edge
   double max_foot_drift_mm = 0;   ///< max over both feet of |p(t) - p(0)|
   double weight = 0;              ///< robot weight m g [N]
   double ankle_fz_sum = 0;        ///< mean over the last second, world z [N]
@@ -91,6 +95,9 @@ class Runner {
   void try_grasp();
   void log_columns(RunLog& log) const;
   void log_row(RunLog& log) const;
+  /// Distance [m] of the feet's centre of pressure (from the ankle F/T) inside the support
+  /// rectangle of both soles (negative: outside); +inf when the feet carry nothing.
+  double cop_edge_margin() const;
 
   Scenario sc_;
   RobotDescription desc_;

@@ -273,6 +273,13 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
   }
   if (s.has("object")) parse_object(Section(s.get("object"), "object"), sc);
   if (s.has("human")) parse_human(Section(s.get("human"), "human"), sc);
+  if (s.has("guard")) {
+    Section g(s.get("guard"), "guard");
+    sc.guard = g.boolean("enabled", sc.guard);
+    sc.guard_cop_margin = g.number("cop_margin", sc.guard_cop_margin);
+    sc.guard_max_foot_slip = g.positive("max_foot_slip", sc.guard_max_foot_slip);
+    g.finish();
+  }
   if (s.has("log")) {
     Section l(s.get("log"), "log");
     sc.log_every_ticks = l.integer("every_ticks", 1);

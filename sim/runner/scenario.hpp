@@ -41,6 +41,11 @@ struct Scenario {
   bool has_human = false;
   HumanSettings human;
   std::string human_handle = "human";
+  // tip-over guard: stop the run cleanly (status "dragged") before a posture-holding robot is
+  // pulled over, instead of letting it fall (docs/sim.md)
+  bool guard = true;
+  double guard_cop_margin = 0.005;   ///< [m] stop when the feet's centre of pressure is this close to the support edge
+  double guard_max_foot_slip = 0.02; ///< [m] stop when a foot has slid this far
   // logging
   int log_every_ticks = 1;
 };
