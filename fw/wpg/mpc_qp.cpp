@@ -112,8 +112,9 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
     const PlannedFootstep<S>& f = sc.step[j];
     for (int c = 0; c < 2; ++c) {
       const int i = VarLayout::step(j, c);
-      if (matrices) qp.H(i, i) += st.w_footstep;
-      qp.g(i) -= st.w_footstep * f.nominal(c);
+      const S wr = c == 0 ? st.w_footstep : st.w_footstep + st.w_footstep_lateral;
+      if (matrices) qp.H(i, i) += wr;
+      qp.g(i) -= wr * f.nominal(c);
       // A footstep no sample refers to is decoupled from every other term: its optimum is its
       // nominal value exactly, and its bounds stay inactive (no active-set work for it).
       qp.set_var_range(i, f.lo(c), f.hi(c));

@@ -72,6 +72,9 @@ struct Settings {
   S w_wrench_force{S(1e-5)};   ///< w_4 on f^x, f^y
   S w_wrench_torque{S(1e-4)};  ///< w_4 on n^x, n^y
   S w_footstep{S(1e-3)};    ///< pulls free footsteps towards the nominal step, fixes the unused ones
+  /// Extra weight on the lateral component of that pull. Without it the ZMP and sway terms
+  /// narrow the stance to the step_y_min bound (the spec's objective has no footstep term).
+  S w_footstep_lateral{S(0)};
 
   S max_jerk{S(50)};        ///< |CoM jerk| bound [m/s^3] (simple bounds on u~)
 
@@ -139,6 +142,7 @@ struct Settings {
     const std::int64_t horizon_us = kHorizon * kSamplePeriodUs;
     if (horizon_us / step_us + 1 > kMaxFootsteps) return false;
     if (!pos(w_track) || !nonneg(w_track_lateral) || !pos(w_jerk) || !pos(w_zmp) || !pos(w_footstep)) return false;
+    if (!nonneg(w_footstep_lateral)) return false;
     if (!pos(w_wrench_force) || !pos(w_wrench_torque)) return false;
     for (int a = 0; a < 2; ++a) {
       if (!nonneg(imp_mass[a]) || !nonneg(imp_damping[a]) || !nonneg(imp_stiffness[a])) return false;

@@ -229,3 +229,31 @@ TEST(WpgWalk, UnconstrainedWrenchIsNotUsed) {
     EXPECT_LT(p.wrench0.norm(), 1e-6);
   }
 }
+
+TEST(WpgWalk, StanceWidthIsTheNarrowestBoundUnlessTheLateralRegulariserHoldsIt) {
+  // The spec's objective (eq. 19) has no footstep term: the ZMP and sway costs grow with the
+  // stance width, so the feet settle at step_y_min (0.16 m; the first swing foot, the right one,
+  // moves in by 3 cm). w_footstep_lateral pulls the lateral step to foot_separation instead.
+  double sep[2], v[2];
+  for (int variant = 0; variant < 2; ++variant) {
+    wt::WalkScenario sc;
+    sc.settings = w::Settings<double>::for_mode(w::Mode::kFollower);
+    if (variant == 1) sc.settings.w_footstep_lateral = 1000.0;
+    sc.duration_s = 16.0;
+    sc.velocity.setZero();
+    sc.wrench = [](double, Eigen::Vector3d& f, Eigen::Vector3d&) { f = Eigen::Vector3d(20.0, 0, 0); };
+    const wt::WalkLog log = wt::run_walk(sc, generator());
+    ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
+    for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
+    const auto& last = log.samples.back().ref;
+    sep[variant] = last.left_foot.y - last.right_foot.y;
+    v[variant] = mean_velocity(log, 6.0, 16.0);
+    EXPECT_NEAR(v[variant], 20.0 / 200.0, 0.1 * 0.1);  // f/B either way
+    const Margins mg = margins(log);
+    EXPECT_GE(mg.at_mpc_samples, -1e-9);
+    std::printf("w_footstep_lateral %s: stance %.4f m, v %.4f m/s\n", variant ? "1000" : "0", sep[variant], v[variant]);
+  }
+  const w::Settings<double> d = w::Settings<double>::for_mode(w::Mode::kFollower);
+  EXPECT_NEAR(sep[0], d.step_y_min, 1e-6);
+  EXPECT_NEAR(sep[1], d.foot_separation, 5e-3);
+}
