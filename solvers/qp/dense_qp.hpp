@@ -175,14 +175,21 @@ struct Workspace {
 
  private:
   detail::WorkspaceState state{};
-  std::array<S, kNN> Hs{}, L{}, J0{}, J{}, R{};
-  std::array<S, kCapEq * kMaxN> As{};
-  std::array<S, kCapIneq * kMaxN> Cs{}, CsT{};
-  std::array<S, kMaxN> R_inv_diag{}, col_scale{}, x{}, gs{}, mult{}, d{}, z{}, r{}, t{}, rhs{};
-  std::array<S, kCapEq> eq_scale{};
-  std::array<S, kCapIneq> row_scale{};
-  std::array<S, kCapIneq + kMaxN> slack{}, lo{}, hi{}, mlo{}, mhi{}, viol{};
-  std::array<S, 4 * kMaxN> e{};
+  // Cache-line aligned: with n a multiple of the vector width every column starts on a
+  // vector boundary, so the kernels' loads never straddle two lines.
+  alignas(64) std::array<S, kNN> Hs{};
+  alignas(64) std::array<S, kNN> L{};
+  alignas(64) std::array<S, kNN> J0{};
+  alignas(64) std::array<S, kNN> J{};
+  alignas(64) std::array<S, kNN> R{};
+  alignas(64) std::array<S, kCapEq * kMaxN> As{};
+  alignas(64) std::array<S, kCapIneq * kMaxN> Cs{};
+  alignas(64) std::array<S, kCapIneq * kMaxN> CsT{};
+  alignas(64) std::array<S, kMaxN> R_inv_diag{}, col_scale{}, x{}, gs{}, mult{}, d{}, z{}, r{}, t{}, rhs{};
+  alignas(64) std::array<S, kCapEq> eq_scale{};
+  alignas(64) std::array<S, kCapIneq> row_scale{};
+  alignas(64) std::array<S, kCapIneq + kMaxN> slack{}, lo{}, hi{}, mlo{}, mhi{}, viol{};
+  alignas(64) std::array<S, 4 * kMaxN> e{};
   std::array<std::int32_t, kMaxN> active{}, guess{};
   std::array<std::uint8_t, kCapIneq> row_state{};
   std::array<std::uint8_t, kMaxN> bound_state{};

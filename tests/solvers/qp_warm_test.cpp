@@ -3,6 +3,7 @@
 // (kAllChanged: everything drifts, the active set is carried over).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <memory>
 #include <random>
 
@@ -145,6 +146,68 @@ TEST(QpWarm, FactorisationReuseWithoutActiveSet) {
   EXPECT_FALSE(info.active_set_reused);
   EXPECT_EQ(info.iterations, cold_iters);
   EXPECT_LT((f->warm.x.head(40) - q.x_star).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// Several Workspaces solved alternately (the WPG keeps one per gait phase): each Workspace
+// carries everything its warm start needs, so interleaved kVectorsOnly solves on three
+// different problems (different sizes too) give the cold solutions, with reuse every time.
+// Phase A uses its own Problem object; phases B and C share one Problem refilled before each
+// solve (the Workspace must not depend on the Problem's storage between solves).
+TEST(QpWarm, InterleavedWorkspacesMatchCold) {
+  using P = Problem<double, 40, 4, 96>;
+  using Ws = Workspace<double, 40, 4, 96>;
+  using Sol = Solution<double, 40, 4, 96>;
+  struct Phase {
+    qptest::GeneratedQp q;
+    Ws ws;
+    Sol sol;
+  };
+  auto phases = std::make_unique<std::array<Phase, 3>>();
+  (*phases)[0].q = qptest::generate_qp(100010, 40, 0, 96);
+  (*phases)[1].q = qptest::generate_qp(100011, 36, 4, 80);
+  (*phases)[2].q = qptest::generate_qp(100012, 40, 2, 64);
+  auto own = std::make_unique<P>();      // phase A's problem
+  auto shared = std::make_unique<P>();   // phases B and C, refilled every solve
+  auto cold_p = std::make_unique<P>();
+  auto cold_ws = std::make_unique<Ws>();
+  auto cold = std::make_unique<Sol>();
+  Settings warm_set, cold_set;
+  warm_set.warm_start = true;
+  Info info;
+  ASSERT_TRUE(qptest::load_into((*phases)[0].q, *own));
+  ASSERT_EQ(solve(*own, warm_set, (*phases)[0].ws, (*phases)[0].sol, info), QpStatus::kOptimal);
+  for (int k = 1; k < 3; ++k) {
+    ASSERT_TRUE(qptest::load_into((*phases)[static_cast<std::size_t>(k)].q, *shared));
+    Phase& ph = (*phases)[static_cast<std::size_t>(k)];
+    ASSERT_EQ(solve(*shared, warm_set, ph.ws, ph.sol, info), QpStatus::kOptimal);
+  }
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> N(0.0, 1.0);
+  int reused = 0;
+  for (int tick = 0; tick < 90; ++tick) {
+    const int k = (tick * 7 + tick / 5) % 3;  // irregular phase order
+    Phase& ph = (*phases)[static_cast<std::size_t>(k)];
+    for (int i = 0; i < ph.q.n; ++i) ph.q.g(i) += 0.02 * N(rng);
+    for (int i = 0; i < ph.q.m; ++i) ph.q.d(i) += 0.005 * N(rng);
+    P& p = k == 0 ? *own : *shared;
+    if (k == 0) {
+      for (int i = 0; i < ph.q.n; ++i) own->g(i) = ph.q.g(i);
+      for (int i = 0; i < ph.q.m; ++i) own->set_row_upper(i, ph.q.d(i));
+    } else {
+      ASSERT_TRUE(qptest::load_into(ph.q, *shared));
+    }
+    ASSERT_EQ(solve(p, warm_set, ph.ws, ph.sol, info, kVectorsOnly), QpStatus::kOptimal) << tick;
+    reused += info.active_set_reused && info.factorisation_reused;
+    ASSERT_TRUE(qptest::load_into(ph.q, *cold_p));
+    cold_ws->reset();
+    ASSERT_EQ(solve(*cold_p, cold_set, *cold_ws, *cold, info), QpStatus::kOptimal) << tick;
+    const int n = ph.q.n;
+    EXPECT_LT((ph.sol.x.head(n) - cold->x.head(n)).cwiseAbs().maxCoeff(), 1e-9) << tick;
+    EXPECT_LT((ph.sol.z.head(ph.q.m) - cold->z.head(ph.q.m)).cwiseAbs().maxCoeff(), 1e-9) << tick;
+    if (ph.q.neq > 0) EXPECT_LT((ph.sol.y.head(ph.q.neq) - cold->y.head(ph.q.neq)).cwiseAbs().maxCoeff(), 1e-9) << tick;
+    EXPECT_LT(qptest::check_kkt(*cold_p, ph.sol).worst(), 1e-9) << tick;
+  }
+  EXPECT_EQ(reused, 90);
 }
 
 }  // namespace
