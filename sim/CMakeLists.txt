@@ -28,6 +28,7 @@ cocarry_host_library(cocarry_sim_runner SOURCES
   runner/scenario.cpp
   runner/runner.cpp
   runner/run_log.cpp
+  runner/static_compensation.cpp
   DEPS cocarry_sim_plant cocarry_sil yaml-cpp)
 target_compile_definitions(cocarry_sim_runner PUBLIC COCARRY_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 

@@ -99,6 +99,7 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
     r->q_target_[static_cast<std::size_t>(b - 1)] = v;
   }
   p.stand(r->q0_, sc.x, sc.y, sc.yaw);
+  if (sc.gravity_compensation) r->compensation_ = std::make_unique<StaticCompensation>(p);
 
   for (const auto& name : p.joint_names()) {
     const int bus = sil::jvrc_bus_index(name.c_str());
@@ -162,6 +163,8 @@ void Runner::posture_hold(const hal::SensorFrame&, double t, hal::CommandFrame& 
   const double s = std::clamp((t - sc_.posture_start) / sc_.posture_ramp, 0.0, 1.0);
   const double a = s * s * (3 - 2 * s);  // smooth ramp, zero velocity at both ends
   const int n = static_cast<int>(q0_.size());
+  // Feedforward from the model at the current state and the last F/T readings (the board has both).
+  if (compensation_) compensation_->compute(*plant_, tau_comp_);
   out.n_joints = static_cast<std::uint16_t>(n);
   out.power_on = true;
   out.clear_alarms = false;
@@ -170,7 +173,7 @@ void Runner::posture_hold(const hal::SensorFrame&, double t, hal::CommandFrame& 
     const std::size_t jj = static_cast<std::size_t>(j);
     c.q_ref = q0_[jj] + a * (q_target_[jj] - q0_[jj]);
     c.qdot_ref = 0;
-    c.tau_ff = 0;
+    c.tau_ff = compensation_ ? tau_comp_[jj] : 0.0;
     c.kp = plant_->servos().gains(j).kp;
     c.kd = plant_->servos().gains(j).kd;
     c.mode = hal::ControlMode::kPosition;

@@ -22,6 +22,7 @@
 #include "sim/plant/plant.hpp"
 #include "sim/runner/run_log.hpp"
 #include "sim/runner/scenario.hpp"
+#include "sim/runner/static_compensation.hpp"
 
 namespace cocarry::sim {
 
@@ -111,6 +112,8 @@ class Runner {
   std::vector<double> q0_, q_target_;
   std::vector<int> bus_of_model_;
   Controller controller_;
+  std::unique_ptr<StaticCompensation> compensation_;
+  mutable std::vector<double> tau_comp_;
 
   sil::LockstepLink link_;
   sil::SilBoard board_;

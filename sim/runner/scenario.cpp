@@ -269,6 +269,7 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
     if (c.has("target")) sc.target_posture = joint_map(c.get("target"), "controller.target");
     sc.posture_start = c.non_negative("start", sc.posture_start);
     sc.posture_ramp = c.positive("ramp", sc.posture_ramp);
+    sc.gravity_compensation = c.boolean("gravity_compensation", sc.gravity_compensation);
     c.finish();
   }
   if (s.has("object")) parse_object(Section(s.get("object"), "object"), sc);

@@ -25,6 +25,8 @@ struct Scenario {
   // controller (posture hold on the SIL board until the firmware drives the robot)
   std::map<std::string, double> target_posture;  ///< joint targets reached by a ramp
   double posture_start = 0.5, posture_ramp = 2.0;  ///< [s]
+  /// Adds the static torques (gravity + loads the F/T sensors measure) as feedforward to the PD.
+  bool gravity_compensation = false;
   // object
   bool has_object = false;
   ObjectSpec object;

@@ -1,5 +1,5 @@
 # JVRC-1 stands still for 10 s under the posture-holding PD (validation: no fall, feet drift
-# < 1 mm, ankle F/T sum = robot weight within 1 %).
+# < 1 mm, ankle F/T sum = robot weight within 1 %), with the gravity-compensating posture hold.
 name: stand
 duration: 10.0
 robot:
@@ -8,3 +8,6 @@ robot:
   yaw: 0.0
 plant:
   solver_iterations: 20
+controller:
+  kind: posture_hold
+  gravity_compensation: true   # static torques of torso, neck and arms (+ wrist loads) as feedforward
