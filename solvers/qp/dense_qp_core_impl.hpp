@@ -92,7 +92,7 @@ class GoldfarbIdnani {
   void compute_slacks();
   std::int32_t most_violated(S* violation) const;
   QpStatus iterate(Info& info);
-  void write_solution(SolutionView<S>& out, Info& info) const;
+  void write_solution(SolutionView<S>& out, Info& info);
   bool sides_exist(std::int32_t c) const;
 
   const ProblemView<S>& p_;
@@ -150,7 +150,11 @@ QpStatus GoldfarbIdnani<S>::factorise() {
   }
   S* Hs = w_.Hs;
   for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) Hs[j * n + i] = D[i] * p_.H[j * n + i] * D[j];
+    // Lower part of column j from the vector boundary below j (the few entries above the
+    // diagonal that this also scales are never read).
+    const int j0 = j - j % kernels::kRowAlign<S>;
+    kernels::mul_elementwise(p_.H + j * n + j0, D + j0, Hs + j * n + j0, n - j0);
+    kernels::scale_copy(D[j], Hs + j * n + j0, Hs + j * n + j0, n - j0);
     Hs[j * n + j] = D[j] * (p_.H[j * n + j] + rho) * D[j];
   }
   // Left-looking Cholesky, one GEMV per column: L(j:n, j) = Hs(j:n, j) - L(j:n, 0:j) L(j, 0:j)'.
@@ -198,47 +202,64 @@ template <typename S>
 void GoldfarbIdnani<S>::scale_rows() {
   const int n = n_;
   const S* D = w_.col_scale;
+  // One row with headroom checks: squares out of range (or a scalar without headroom, fixed
+  // point) divide by the largest entry first.
+  auto scale_one = [&](S* as) {
+    S rs = S(1);
+    S sq = kernels::dot(as, as, n);
+    if (!T::kVectorise || !T::is_usable(sq)) {
+      const S mx = kernels::max_abs(as, n);
+      if (!(mx > tiny_)) return rs;  // all-zero row: scale 1
+      const S inv_mx = S(1) / mx;
+      kernels::scale_copy(inv_mx, as, as, n);
+      rs = inv_mx;
+      sq = kernels::dot(as, as, n);
+    }
+    if (sq > tiny_) {
+      const S inv_nrm = S(1) / T::sqrt(sq);
+      kernels::scale_copy(inv_nrm, as, as, n);
+      rs *= inv_nrm;
+    }
+    return rs;
+  };
   auto scale = [&](const S* src, S* dst, S* row_scale, int rows) {
-    for (int i = 0; i < rows; ++i) {
-      S* as = dst + i * n;
-      kernels::mul_elementwise(src + i * n, D, as, n);
-      S rs = S(1);
-      if (set_.equilibrate) {
-        S sq = kernels::dot(as, as, n);
-        if (!T::kVectorise || !T::is_usable(sq)) {
-          // Squares out of range (or a scalar without headroom): divide by the largest entry first.
-          const S inv_mx = S(1) / kernels::max_abs(as, n);
-          kernels::scale_copy(inv_mx, as, as, n);
-          rs = inv_mx;
-          sq = kernels::dot(as, as, n);
+    for (int i = 0; i < rows; ++i) kernels::mul_elementwise(src + i * n, D, dst + i * n, n);
+    if (!set_.equilibrate) {
+      kernels::fill(S(1), row_scale, rows);
+      return;
+    }
+    if constexpr (!T::kVectorise) {
+      for (int i = 0; i < rows; ++i) row_scale[i] = scale_one(dst + i * n);
+    } else {
+      // Squared norms first, then the independent square roots / divisions back to back
+      // (their latencies overlap), then one scaling pass per row.
+      for (int i = 0; i < rows; ++i) row_scale[i] = kernels::dot(dst + i * n, dst + i * n, n);
+      for (int i = 0; i < rows; ++i) {
+        const S sq = row_scale[i];
+        if (!T::is_usable(sq)) {
+          row_scale[i] = scale_one(dst + i * n);  // scaled here already
+          continue;
         }
-        if (sq > tiny_) {
-          const S inv_nrm = S(1) / T::sqrt(sq);
-          kernels::scale_copy(inv_nrm, as, as, n);
-          rs *= inv_nrm;
-        }
+        row_scale[i] = sq > tiny_ ? S(1) / T::sqrt(sq) : S(1);
+        kernels::scale_copy(row_scale[i], dst + i * n, dst + i * n, n);
       }
-      row_scale[i] = rs;
     }
   };
   scale(p_.A, w_.As, w_.eq_scale, p_.neq);
   scale(p_.C, w_.Cs, w_.row_scale, p_.m);
   // Transposed copy: the constraint values C~ x~ of every iteration become a register-blocked
   // column sweep (no horizontal sums), see kernels::mat_vec_ld.
-  const int m = p_.m;
-  for (int i = 0; i < m; ++i) {
-    const S* row = w_.Cs + i * n;
-    for (int j = 0; j < n; ++j) w_.CsT[j * m + i] = row[j];
-  }
+  kernels::transpose(w_.Cs, n, p_.m, n, w_.CsT, p_.m);
 }
 
+// Rows and bounds read the scaled sides run() stores in lo / hi before any use.
 template <typename S>
 S GoldfarbIdnani<S>::rhs_of(std::int32_t c) const {
   const int i = code::index(c);
   switch (code::kind(c)) {
     case code::kEq: return p_.b[i] * w_.eq_scale[i];
-    case code::kRow: return code::side(c) == 0 ? p_.l[i] * w_.row_scale[i] : -(p_.u[i] * w_.row_scale[i]);
-    case code::kBound: return code::side(c) == 0 ? p_.xl[i] / w_.col_scale[i] : -(p_.xu[i] / w_.col_scale[i]);
+    case code::kRow: return code::side(c) == 0 ? w_.lo[i] : -w_.hi[i];
+    case code::kBound: return code::side(c) == 0 ? w_.lo[p_.m + i] : -w_.hi[p_.m + i];
   }
   return S(0);
 }
@@ -545,7 +566,7 @@ QpStatus GoldfarbIdnani<S>::iterate(Info& info) {
 }
 
 template <typename S>
-void GoldfarbIdnani<S>::write_solution(SolutionView<S>& out, Info& info) const {
+void GoldfarbIdnani<S>::write_solution(SolutionView<S>& out, Info& info) {
   const int n = n_;
   const S* D = w_.col_scale;
   for (int i = 0; i < n; ++i) out.x[i] = D[i] * w_.x[i];
@@ -574,10 +595,12 @@ void GoldfarbIdnani<S>::write_solution(SolutionView<S>& out, Info& info) const {
     const S v = kernels::dot(w_.As + i * n, w_.x, n) / w_.eq_scale[i] - p_.b[i];
     worst = max_s(worst, abs_s(v));
   }
+  S* row_value = w_.viol;  // C x in original units (scratch)
+  kernels::div_elementwise(w_.slack, w_.row_scale, row_value, p_.m);
   for (int i = 0; i < p_.m; ++i) {
     const std::uint8_t f2 = p_.row_flags[i];
     if (f2 == kFree) continue;
-    const S v = w_.slack[i] / w_.row_scale[i];
+    const S v = row_value[i];
     if (f2 & kLower) worst = max_s(worst, p_.l[i] - v);
     if (f2 & kUpper) worst = max_s(worst, v - p_.u[i]);
   }
@@ -598,7 +621,7 @@ void GoldfarbIdnani<S>::write_solution(SolutionView<S>& out, Info& info) const {
     }
     S comp = S(0);
     for (int i = 0; i < p_.m; ++i) {
-      const S v = w_.slack[i] / w_.row_scale[i];
+      const S v = row_value[i];
       if (out.z[i] < S(0)) comp = max_s(comp, abs_s(out.z[i] * (v - p_.l[i])));
       if (out.z[i] > S(0)) comp = max_s(comp, abs_s(out.z[i] * (p_.u[i] - v)));
     }
@@ -643,14 +666,10 @@ QpStatus GoldfarbIdnani<S>::run(std::uint8_t change, SolutionView<S>& out, Info&
   }
   kernels::mul_elementwise(p_.g, w_.col_scale, w_.g, n);
   // Scaled sides for the violation search (absent sides are never read: flags decide).
-  for (int i = 0; i < p_.m; ++i) {
-    w_.lo[i] = p_.l[i] * w_.row_scale[i];
-    w_.hi[i] = p_.u[i] * w_.row_scale[i];
-  }
-  for (int i = 0; i < n; ++i) {
-    w_.lo[p_.m + i] = p_.xl[i] / w_.col_scale[i];
-    w_.hi[p_.m + i] = p_.xu[i] / w_.col_scale[i];
-  }
+  kernels::mul_elementwise(p_.l, w_.row_scale, w_.lo, p_.m);
+  kernels::mul_elementwise(p_.u, w_.row_scale, w_.hi, p_.m);
+  kernels::div_elementwise(p_.xl, w_.col_scale, w_.lo + p_.m, n);
+  kernels::div_elementwise(p_.xu, w_.col_scale, w_.hi + p_.m, n);
 
   // Starting active set.
   const bool reuse_final = set_.warm_start && st_.final_valid;

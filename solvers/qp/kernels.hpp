@@ -163,6 +163,17 @@ inline void mul_elementwise(const S* x, const S* s, S* y, int n) {
   for (; i < n; ++i) y[i] = x[i] * s[i];
 }
 
+/// y = x ./ s (element-wise; every s_i is non-zero).
+template <typename S>
+inline void div_elementwise(const S* x, const S* s, S* y, int n) {
+  int i = 0;
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    for (; i + W::kWidth <= n; i += W::kWidth) W::store(y + i, W::load(x + i) / W::load(s + i));
+  }
+  for (; i < n; ++i) y[i] = x[i] / s[i];
+}
+
 /// max |x_i| (0 for n = 0).
 template <typename S>
 inline S max_abs(const S* x, int n) {
@@ -520,6 +531,50 @@ inline int most_violated(const S* lo, const S* hi, const S* mlo, const S* mhi, c
   *side = mlo[best] * (lo[best] - s[best]) >= mhi[best] * (s[best] - hi[best]) ? 0 : 1;
   *worst = top;
   return best;
+}
+
+/// dst(c, r) = src(r, c) for a rows x cols block of a row-major src (leading dimension
+/// src_ld) into a row-major dst (leading dimension dst_ld). SIMD: width x width tiles
+/// transposed in registers by log2(width) butterfly stages of lane shuffles.
+template <typename S>
+inline void transpose(const S* src, int src_ld, int rows, int cols, S* dst, int dst_ld) {
+  int r0 = 0;
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    using V = typename W::V;
+    constexpr int k = W::kWidth;
+    using I = std::conditional_t<sizeof(S) == 8, long long, int>;
+    typedef I Mask __attribute__((vector_size(sizeof(V))));
+    for (; r0 + k <= rows; r0 += k) {
+      int c0 = 0;
+      for (; c0 + k <= cols; c0 += k) {
+        V t[k];
+#pragma GCC unroll 16
+        for (int r = 0; r < k; ++r) t[r] = W::load(src + (r0 + r) * src_ld + c0);
+#pragma GCC unroll 8
+        for (int b = k / 2; b >= 1; b /= 2) {
+          Mask lo{}, hi{};
+          for (int l = 0; l < k; ++l) {
+            lo[l] = static_cast<I>((l & b) == 0 ? l : k + l - b);
+            hi[l] = static_cast<I>((l & b) == 0 ? l + b : k + l);
+          }
+#pragma GCC unroll 16
+          for (int r = 0; r < k; ++r) {
+            if ((r & b) != 0) continue;
+            const V a = t[r];
+            t[r] = __builtin_shuffle(a, t[r + b], lo);
+            t[r + b] = __builtin_shuffle(a, t[r + b], hi);
+          }
+        }
+#pragma GCC unroll 16
+        for (int c = 0; c < k; ++c) W::store(dst + (c0 + c) * dst_ld + r0, t[c]);
+      }
+      for (int r = r0; r < r0 + k; ++r)
+        for (int c = c0; c < cols; ++c) dst[c * dst_ld + r] = src[r * src_ld + c];
+    }
+  }
+  for (int r = r0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) dst[c * dst_ld + r] = src[r * src_ld + c];
 }
 
 /// Plane rotation of two vectors: (a, b) <- (c a + s b, -s a + c b).
