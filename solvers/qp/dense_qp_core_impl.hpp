@@ -80,7 +80,9 @@ class GoldfarbIdnani {
     w_.mhi[entry] = (open_sides & kUpper) ? S(1) : S(0);
   }
   // --- factorisation updates -------------------------------------------------------------
-  bool add_direction(std::int32_t c, const S* d, const S* z_or_null);  // Householder + R column
+  // Householder + R column; with next_row != nullptr also d_next = J_new' next_row (fused).
+  bool add_direction(std::int32_t c, const S* d, const S* z_or_null, const S* next_row = nullptr,
+                     S* d_next = nullptr);
   bool drop(int k);                                                    // remove active entry k
   bool add_without_step(std::int32_t c);  // used to rebuild a warm-start / equality set
   // --- sub-problem -----------------------------------------------------------------------
@@ -311,7 +313,8 @@ void GoldfarbIdnani<S>::mark(std::int32_t c, std::uint8_t v) {
 
 // Append constraint c whose d = J'n is known. z_or_null = J2 d2 when the caller has it.
 template <typename S>
-bool GoldfarbIdnani<S>::add_direction(std::int32_t c, const S* d, const S* z_or_null) {
+bool GoldfarbIdnani<S>::add_direction(std::int32_t c, const S* d, const S* z_or_null, const S* next_row,
+                                      S* d_next) {
   const int n = n_;
   const int q = st_.q;
   S d2sq = S(0);
@@ -336,7 +339,14 @@ bool GoldfarbIdnani<S>::add_direction(std::int32_t c, const S* d, const S* z_or_
   S* v = w_.rhs;  // scratch, rhs is rebuilt by every sub-problem solve
   kernels::copy(d + q, v, n - q);
   v[0] += sigma * nrm;
-  kernels::rank1_sub(J + q * n, n, n - q, wv, v);
+  if (next_row != nullptr) {
+    // The next constraint is already known: its d = J'n for the updated columns comes out of
+    // the same pass over J2 (J1 is unchanged by the reflection).
+    kernels::mat_t_vec(J, n, q, next_row, d_next);
+    kernels::rank1_sub_dot(J + q * n, n, n - q, wv, v, next_row, d_next + q);
+  } else {
+    kernels::rank1_sub(J + q * n, n, n - q, wv, v);
+  }
   // New column of R: [d1; -sigma |d2|].
   S* Rq = w_.R + q * n;
   for (int i = 0; i < q; ++i) Rq[i] = d[i];
@@ -510,10 +520,19 @@ QpStatus GoldfarbIdnani<S>::iterate(Info& info) {
   S* d = w_.d;
   S* z = w_.z;
   S* r = w_.r;
+  // After a full step the next constraint is chosen before the add (x is final, the added
+  // constraint's masks are set first), so that the add's pass over J2 also yields its d.
+  bool next_known = false;  // slacks and cp_next are current
+  bool d_known = false;     // d = J'n of cp_next
+  std::int32_t cp_next = -1;
   for (;;) {
-    compute_slacks();
-    S viol = S(0);
-    const std::int32_t cp = most_violated(&viol);
+    std::int32_t cp = cp_next;
+    if (!next_known) {
+      compute_slacks();
+      S viol = S(0);
+      cp = most_violated(&viol);
+    }
+    next_known = false;
     if (cp < 0) return QpStatus::kOptimal;
     S sp = value_of(cp) - rhs_of(cp);  // < 0
     const S nsq = normal_sq(cp);
@@ -521,7 +540,8 @@ QpStatus GoldfarbIdnani<S>::iterate(Info& info) {
     for (;;) {
       if (iterations_ >= set_.max_iterations) return QpStatus::kIterationLimit;
       const int q = st_.q;
-      normal_dot_J(cp, d);
+      if (!d_known) normal_dot_J(cp, d);
+      d_known = false;
       if (!back_substitute(d, r)) return QpStatus::kNumericalFailure;
       S d2sq = S(0);
       for (int j = q; j < n; ++j) d2sq += d[j] * d[j];
@@ -547,7 +567,24 @@ QpStatus GoldfarbIdnani<S>::iterate(Info& info) {
       }
       ++iterations_;
       if (full) {
-        if (!add_direction(cp, d, z)) return QpStatus::kNumericalFailure;
+        mark(cp, static_cast<std::uint8_t>(code::side(cp) == 0 ? kLower : kUpper));
+        compute_slacks();
+        S viol = S(0);
+        cp_next = most_violated(&viol);
+        next_known = true;
+        const bool fuse = cp_next >= 0 && code::kind(cp_next) != code::kBound;
+        if (fuse) {
+          // d_next goes to r's buffer (r is rebuilt before its next use), then the roles swap.
+          if (!add_direction(cp, d, z, row_ptr(cp_next), r)) return QpStatus::kNumericalFailure;
+          if (sign_of(cp_next) < S(0))
+            for (int j = 0; j < n; ++j) r[j] = -r[j];
+          S* tmp = d;
+          d = r;
+          r = tmp;
+          d_known = true;
+        } else {
+          if (!add_direction(cp, d, z)) return QpStatus::kNumericalFailure;
+        }
         w_.mult[q] = up;
         break;
       }

@@ -476,6 +476,62 @@ inline void rank1_sub(S* M, int rows, int cols, const S* w, const S* v) {
   }
 }
 
+namespace detail {
+/// rank1_sub_block fused with y_j = M(:, j)' c on the updated columns (rows = NB vectors).
+template <typename S, int NB>
+COCARRY_QP_INLINE void rank1_sub_dot_block(S* M, int ld, int cols, const S* w, const S* v, const S* c, S* y) {
+  using W = Simd<S>;
+  using V = typename W::V;
+  constexpr int k = W::kWidth;
+  V wv[NB];
+#pragma GCC unroll 16
+  for (int b = 0; b < NB; ++b) wv[b] = W::load(w + b * k);
+  for (int j = 0; j < cols; ++j) {
+    const V vj = W::splat(v[j]);
+    S* col = M + j * ld;
+    V m0 = W::load(col) - vj * wv[0];
+    W::store(col, m0);
+    V a = W::load(c) * m0;
+#pragma GCC unroll 16
+    for (int b = 1; b < NB; ++b) {
+      const V mb = W::load(col + b * k) - vj * wv[b];
+      W::store(col + b * k, mb);
+      a += W::load(c + b * k) * mb;
+    }
+    y[j] = W::sum(a);
+  }
+}
+}  // namespace detail
+
+/// M -= w v' and then y = M' c (M rows x cols, leading dimension = rows): one pass over M.
+template <typename S>
+inline void rank1_sub_dot(S* M, int rows, int cols, const S* w, const S* v, const S* c, S* y) {
+  if constexpr (use_simd<S>()) {
+    using W = Simd<S>;
+    constexpr int k = W::kWidth;
+    const int nv = rows / k;
+    if (rows == nv * k) {
+      switch (nv) {
+        case 1: detail::rank1_sub_dot_block<S, 1>(M, rows, cols, w, v, c, y); return;
+        case 2: detail::rank1_sub_dot_block<S, 2>(M, rows, cols, w, v, c, y); return;
+        case 3: detail::rank1_sub_dot_block<S, 3>(M, rows, cols, w, v, c, y); return;
+        case 4: detail::rank1_sub_dot_block<S, 4>(M, rows, cols, w, v, c, y); return;
+        case 5: detail::rank1_sub_dot_block<S, 5>(M, rows, cols, w, v, c, y); return;
+        case 6: detail::rank1_sub_dot_block<S, 6>(M, rows, cols, w, v, c, y); return;
+        case 7: detail::rank1_sub_dot_block<S, 7>(M, rows, cols, w, v, c, y); return;
+        case 8: detail::rank1_sub_dot_block<S, 8>(M, rows, cols, w, v, c, y); return;
+        case 9: detail::rank1_sub_dot_block<S, 9>(M, rows, cols, w, v, c, y); return;
+        case 10: detail::rank1_sub_dot_block<S, 10>(M, rows, cols, w, v, c, y); return;
+        case 11: detail::rank1_sub_dot_block<S, 11>(M, rows, cols, w, v, c, y); return;
+        case 12: detail::rank1_sub_dot_block<S, 12>(M, rows, cols, w, v, c, y); return;
+        default: break;
+      }
+    }
+  }
+  rank1_sub(M, rows, cols, w, v);
+  mat_t_vec(M, rows, cols, c, y);
+}
+
 /// Most violated side among `count` candidates: v_i = max(mlo_i (lo_i - s_i), mhi_i (s_i - hi_i))
 /// with masks mlo, mhi in {0, 1} (an absent or active side has mask 0, so no infinite bound is
 /// ever needed). Returns the first index of the largest v_i if it exceeds `threshold`, else -1;
