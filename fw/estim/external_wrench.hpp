@@ -65,6 +65,9 @@ class ExternalWrenchEstimator {
   void clear_load();
 
   const ExternalWrench<S>& output() const { return out_; }
+  /// Compensated force of wrist sensor i (world axes) used by the last update(): the guarded
+  /// move's contact measure. Zero for an inactive sensor or one without a valid sample yet.
+  const Vec3& hand_force(int i) const { return force_world_[i < 0 || i >= kMaxWristSensors ? 0 : i]; }
 
  private:
   ExternalWrenchSettings<S> settings_{};

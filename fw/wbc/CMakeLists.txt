@@ -7,9 +7,10 @@ endif()
 set(_wbc_sources stabilizer.cpp)
 if(DEFINED COCARRY_ROBOT)
   # The firmware robot's controller (double and float), compiled with the firmware flags.
-  list(APPEND _wbc_sources robot_wbc.cpp wbc_instance_double.cpp wbc_instance_float.cpp)
+  # ... and the whole-body tick (estim -> stabilizer -> QP) the cyclic executive calls.
+  list(APPEND _wbc_sources robot_wbc.cpp wbc_instance_double.cpp wbc_instance_float.cpp whole_body_tick.cpp)
 endif()
-set(_wbc_deps cocarry_model cocarry_qp)
+set(_wbc_deps cocarry_model cocarry_qp cocarry_estim)
 if(TARGET cocarry_core)
   list(APPEND _wbc_deps cocarry_core)
 endif()

@@ -6,10 +6,14 @@
 // xi_dot = omega (xi - z). Commanding z_des = z_ref + (1 + k_xi / omega) e_xi, e_xi = xi - xi_ref,
 // gives e_xi_dot = -k_xi e_xi (exponential DCM convergence). An optional proportional term on the
 // measured ZMP, k_z (z_des - z_meas), compensates the lag of the realised ZMP. The ZMP correction
-// dz = z_des - z_ref (saturated) is realised through the CoM reference the QP tracks: the LIPM
-// gives dcdd = -omega^2 dz; the offset (dc, dcdot) is integrated, leaks to zero with a time
-// constant, and is saturated. The measured base attitude gives a torso orientation correction
-// -k_att (tilt_meas - tilt_model) (roll/pitch), saturated.
+// dz = z_des - z_ref (saturated) is realised through the CoM reference the QP tracks: the offset
+// dc is itself a LIPM driven by dz, dcdd = omega^2 (dc - dz), so a robot that tracks c_ref + dc
+// realises the ZMP z_ref + dz exactly and the closed loop on the DCM error is e_dot = -k_xi e
+// (optional leak to zero with a time constant; saturated). The measured base attitude gives a
+// torso orientation correction -k_att (tilt_meas - tilt_model) (roll/pitch), saturated.
+// Foot references: the stance feet are contact constraints of the QP (eq. 43) and are not moved;
+// the swing foot's landing point is shifted by k_step e_xi (DCM step adjustment: the foot lands
+// where the perturbed DCM has gone), faded in over the swing phase, saturated.
 //
 // Switchable (Settings::enabled): off, the references pass through unchanged and the offset
 // state is reset.
@@ -26,7 +30,9 @@ struct StabilizerSettings {
   S zmp_gain = S(0);               ///< [-] k_z: measured-ZMP error feedback (0: off)
   S max_zmp_correction = S(0.04);  ///< [m] per axis saturation of dz
   S max_com_offset = S(0.03);      ///< [m] per axis saturation of the CoM reference offset
-  S offset_leak_time = S(1.0);     ///< [s] time constant of the offset's return to zero
+  S offset_leak_time = S(0);       ///< [s] time constant of the offset's return to zero (0: no leak)
+  S step_gain = S(0);              ///< [-] k_step: swing landing shift per m of DCM error (0: off)
+  S max_step_adjustment = S(0.05); ///< [m] per axis saturation of the swing-foot shift
   S attitude_gain = S(0.5);        ///< [-] k_att: torso correction per rad of measured tilt error
   S max_attitude_correction = S(0.1);  ///< [rad] per axis saturation
   S gravity = S(9.81);             ///< [m/s^2]
@@ -58,6 +64,8 @@ struct StabilizerInput {
   Eigen::Matrix<S, 2, 1> tilt_measured = Eigen::Matrix<S, 2, 1>::Zero();  ///< IMU roll, pitch [rad]
   Eigen::Matrix<S, 2, 1> tilt_model = Eigen::Matrix<S, 2, 1>::Zero();     ///< model base roll, pitch
   bool attitude_valid = false;
+  bool swing_active = false;        ///< single support: a swing foot exists
+  S swing_phase = S(0);             ///< [0, 1] elapsed fraction of the swing
 };
 
 template <typename S>
@@ -67,6 +75,8 @@ struct StabilizerOutput {
   Eigen::Matrix<S, 2, 1> zmp_correction = Eigen::Matrix<S, 2, 1>::Zero();  ///< dz after saturation
   Eigen::Matrix<S, 2, 1> dcm_error = Eigen::Matrix<S, 2, 1>::Zero();
   Eigen::Matrix<S, 2, 1> torso_correction = Eigen::Matrix<S, 2, 1>::Zero();  ///< roll, pitch [rad]
+  Eigen::Matrix<S, 2, 1> swing_correction = Eigen::Matrix<S, 2, 1>::Zero();  ///< [m] add to the swing sole x, y
+  Eigen::Matrix<S, 2, 1> swing_correction_vel = Eigen::Matrix<S, 2, 1>::Zero();  ///< [m/s] its rate
   bool saturated = false;
   Status status = Status::kNotReady;  ///< kOk; kInvalidInput: non-finite input, references passed through
 };
@@ -85,6 +95,7 @@ class Stabilizer {
   bool configured_ = false;
   Eigen::Matrix<S, 2, 1> offset_ = Eigen::Matrix<S, 2, 1>::Zero();      ///< dc
   Eigen::Matrix<S, 2, 1> offset_vel_ = Eigen::Matrix<S, 2, 1>::Zero();  ///< dcdot
+  Eigen::Matrix<S, 2, 1> last_swing_ = Eigen::Matrix<S, 2, 1>::Zero();  ///< previous swing correction
   StabilizerOutput<S> out_{};
 };
 

@@ -16,5 +16,8 @@ if(DEFINED COCARRY_ROBOT AND TARGET cocarry_wpg_tools)
   cocarry_add_test(test_wbc_jvrc1 SOURCES test_wbc_jvrc1.cpp DEPS cocarry_wbc cocarry_wpg_tools LABELS unit)
 endif()
 if(DEFINED COCARRY_ROBOT)
+  # The whole-body tick (estim -> stabilizer -> QP) on the kinematic loop, double and float.
+  cocarry_add_test(test_wbc_tick SOURCES test_wbc_tick.cpp DEPS cocarry_wbc cocarry_alloc_guard LABELS unit)
+  cocarry_add_test(test_wbc_tick_float SOURCES test_wbc_tick_float.cpp DEPS cocarry_wbc LABELS unit)
   cocarry_add_benchmark(wbc_bench SOURCES wbc_bench.cpp DEPS cocarry_wbc)
 endif()

@@ -1,0 +1,113 @@
+#pragma once
+// Kinematic loop around the whole-body tick for the firmware robot (JVRC-1): the "plant" is the
+// tick's own integrated model state, and the sensors are synthesised from it — the ankle F/T
+// read the QP's contact forces of the previous tick, the IMU reads the model base's angular
+// velocity and gravity, the wrists read nothing, the encoders read the previous command.
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "fw/wbc/whole_body_tick.hpp"
+
+namespace cocarry::wbc::testing {
+
+template <typename S>
+struct TickRig {
+  using Tick = WholeBodyTick<S>;
+  using Vec3 = Eigen::Matrix<S, 3, 1>;
+  using Mat3 = Eigen::Matrix<S, 3, 3>;
+  model::RobotModel<S> model;
+  model::RobotData<S> data;  ///< the test's own kinematics (sensor synthesis)
+  typename model::RobotModel<S>::ConfigVector q0;
+  TickSettings<S> settings;
+  Tick tick;
+  wpg::WpgReference<S> ref;
+  SensorReadings<S> sensors;
+  ManipulationReference<S> manip;
+  Vec3 c0 = Vec3::Zero();
+  std::uint64_t now_us = 0;
+  Vec3 cop_shift = Vec3::Zero();  ///< [m] world: added to the measured centre of pressure of both feet
+
+  /// Defaults of robot_default_tick_settings(); `edit` may change them before configure().
+  template <typename Edit>
+  Status init(Edit edit) {
+    settings = TickSettings<S>{};
+    cop_shift.setZero();
+    if (!ok(model::build_robot_model(model)) || !ok(robot_default_tick_settings(settings)) ||
+        !ok(robot_standing_configuration(model, data, q0))) {
+      return Status::kInvalidInput;
+    }
+    edit(settings);
+    const Status s = tick.configure(model, settings, q0);
+    if (!ok(s)) return s;
+    model::center_of_mass(model, data, q0);
+    c0 = data.com;
+    model::update_frame_placements(model, data);
+    const Vec3 pl = data.opf[settings.wbc.foot_frame[0]], pr = data.opf[settings.wbc.foot_frame[1]];
+    ref = wpg::WpgReference<S>{};
+    ref.com_pos = c0;
+    ref.zmp = c0.template head<2>();
+    ref.left_foot.x = pl.x();
+    ref.left_foot.y = pl.y();
+    ref.right_foot.x = pr.x();
+    ref.right_foot.y = pr.y();
+    ref.phase = wpg::SupportPhase::kDoubleSupport;
+    for (int i = 0; i < 2; ++i) {
+      manip.grasp[i].R = data.oRf[settings.wbc.grasp_frame[i]];
+      manip.grasp[i].p = data.opf[settings.wbc.grasp_frame[i]];
+    }
+    manip.object.R = manip.grasp[0].R;
+    manip.object.p = manip.grasp[0].p;
+    now_us = 0;
+    return Status::kOk;
+  }
+  Status init() {
+    return init([](TickSettings<S>&) {});
+  }
+
+  /// LIPM-consistent CoM reference c0 + (dx, dy) sin(w t) (z constant), ZMP = c - cdd / omega^2.
+  void sway(S t, S ax, S ay, S w) {
+    const S g = settings.stabilizer.gravity, omega2 = g / c0.z();
+    ref.com_pos = c0 + Vec3(ax * std::sin(w * t), ay * std::sin(w * t), S(0));
+    ref.com_vel = Vec3(ax * w * std::cos(w * t), ay * w * std::cos(w * t), S(0));
+    ref.com_acc = Vec3(-ax * w * w * std::sin(w * t), -ay * w * w * std::sin(w * t), S(0));
+    ref.zmp = (ref.com_pos - ref.com_acc / omega2).template head<2>();
+  }
+
+  /// Sensors read from the tick's model state (and the QP's forces) of the last tick.
+  void synthesise() {
+    const auto& w = tick.controller().output();
+    model::forward_kinematics(model, data, w.q);
+    model::update_frame_placements(model, data);
+    for (int foot = 0; foot < kFeet; ++foot) {
+      // Ground wrench at the sole centre (world axes) -> sensor frame at the sensor origin.
+      const Vec3 p_sole = data.opf[settings.wbc.foot_frame[foot]];
+      const int fs = settings.ankle_sensor_frame[foot];
+      const Mat3 Rs = data.oRf[fs];
+      const Vec3 f = w.foot_wrench[foot].template head<3>();
+      const Vec3 n = w.foot_wrench[foot].template tail<3>() + cop_shift.cross(f);
+      sensors.ankle[foot].force = Rs.transpose() * f;
+      sensors.ankle[foot].torque = Rs.transpose() * (n + (p_sole - data.opf[fs]).cross(f));
+      sensors.ankle[foot].stamp_us = now_us;
+    }
+    for (int i = 0; i < 2; ++i) {
+      sensors.wrist[i] = estim::WrenchSample<S>{};
+      sensors.wrist[i].stamp_us = now_us;
+    }
+    const Eigen::Quaternion<S> qb(w.q(6), w.q(3), w.q(4), w.q(5));
+    sensors.imu.gyro = w.v.template segment<3>(3);
+    sensors.imu.accel = qb.toRotationMatrix().transpose() * Vec3(S(0), S(0), settings.stabilizer.gravity);
+    sensors.imu.stamp_us = now_us;
+    sensors.encoders = w.q_cmd;
+    sensors.encoder_stamp_us = now_us;
+  }
+
+  /// One 5 ms step of the loop: synthesise the sensors, run the tick.
+  const TickOutput<S>& step(WbcState state = WbcState::kDoubleSupport) {
+    now_us += 5000;
+    synthesise();
+    return tick.update(ref, sensors, manip, state, now_us);
+  }
+};
+
+}  // namespace cocarry::wbc::testing
