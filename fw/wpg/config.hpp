@@ -28,7 +28,7 @@ inline constexpr int kZmpRows = 2 * kHorizon;             ///< eq. 13-14, local 
 /// (a g / bounds-only warm start). 8 = the default 0.8 s step on the 100 ms grid; a step period
 /// of P samples uses P slots when P <= kPhaseWorkspaces, else one slot (refactorise on change).
 /// Memory: one qp::Workspace plus one H and C copy per slot (see docs/wpg.md).
-inline constexpr int kPhaseWorkspaces = 8;
+inline constexpr int kPhaseWorkspaces = 16;
 static_assert(kPhaseWorkspaces >= 1, "at least one solver workspace");
 
 }  // namespace cocarry::wpg

@@ -58,9 +58,16 @@ WpgStatus Wpg<S>::init(const Settings<S>& settings, const FootPose<S>& left, con
   linear_.reset();
   if (custom_predictor_ != nullptr) custom_predictor_->reset();
   const std::int64_t step_us = st_.single_support_us + st_.double_support_us;
+  // H and C repeat every step, the active set (a ZMP row bound on its left or right side)
+  // every second step: a whole gait cycle of slots when it fits, else one step, else one slot.
   period_samples_ = 1;
-  if (step_us % kSamplePeriodUs == 0 && step_us / kSamplePeriodUs <= kPhaseWorkspaces) {
-    period_samples_ = static_cast<int>(step_us / kSamplePeriodUs);
+  if (step_us % kSamplePeriodUs == 0) {
+    const std::int64_t step_samples = step_us / kSamplePeriodUs;
+    if (2 * step_samples <= kPhaseWorkspaces) {
+      period_samples_ = static_cast<int>(2 * step_samples);
+    } else if (step_samples <= kPhaseWorkspaces) {
+      period_samples_ = static_cast<int>(step_samples);
+    }
   }
   reset_slots();
   swing_step_ = -1;
