@@ -20,6 +20,9 @@ inline constexpr int kWrenchVars = 4;
 inline constexpr int kJerkVars = 2 * kHorizon;            ///< u~: CoM jerk x then y
 inline constexpr int kFootstepVars = 2 * kMaxFootsteps;    ///< r~: (x, y) of each footstep
 inline constexpr int kMaxVars = kJerkVars + kFootstepVars + kWrenchVars * kHorizon;
+/// Variables of the modes without the wrench in x (standard, leader, follower): a generator built
+/// with this capacity (Wpg<S, kVarsWithoutWrench>) needs a fraction of the memory.
+inline constexpr int kVarsWithoutWrench = kJerkVars + kFootstepVars;
 inline constexpr int kZmpRows = 2 * kHorizon;             ///< eq. 13-14, local x and y per sample
 
 /// Solver workspaces kept per gait-phase offset. H and C of the MPC repeat with the step period

@@ -25,17 +25,20 @@ FootPose<S> compose(const FootPose<S>& parent, S lx, S ly, S yaw) {
 
 }  // namespace
 
-template <typename S>
-ForcePredictor<S>& Wpg<S>::predictor() {
+template <typename S, int kMaxN>
+ForcePredictor<S>& Wpg<S, kMaxN>::predictor() {
   if (custom_predictor_ != nullptr) return *custom_predictor_;
   if (st_.predictor == Predictor::kLinear) return linear_;
   return constant_;
 }
 
-template <typename S>
-WpgStatus Wpg<S>::init(const Settings<S>& settings, const FootPose<S>& left, const FootPose<S>& right,
+template <typename S, int kMaxN>
+WpgStatus Wpg<S, kMaxN>::init(const Settings<S>& settings, const FootPose<S>& left, const FootPose<S>& right,
                        std::int64_t now_us) {
   if (!settings.validate()) return WpgStatus::kInvalidSettings;
+  VarLayout lay;
+  lay.wrench = settings.mode == Mode::kLeaderWithWrench;
+  if (lay.n() > kMaxN) return WpgStatus::kInvalidSettings;  // this generator's capacity is too small
   const bool feet_ok = std::isfinite(left.x) && std::isfinite(left.y) && std::isfinite(left.yaw) &&
                        std::isfinite(right.x) && std::isfinite(right.y) && std::isfinite(right.yaw);
   if (!feet_ok) return WpgStatus::kInvalidSettings;
@@ -102,29 +105,29 @@ WpgStatus Wpg<S>::init(const Settings<S>& settings, const FootPose<S>& left, con
   return WpgStatus::kOk;
 }
 
-template <typename S>
-void Wpg<S>::reset_slots() {
+template <typename S, int kMaxN>
+void Wpg<S, kMaxN>::reset_slots() {
   for (PhaseSlot& sl : slots_) {
     // Write every byte once here (init is not real-time): on a host with virtual memory the
     // first touch of a page faults, and doing that during the first step period of the walk
     // would add tens of us to those ticks. Zero bytes are a valid empty problem / workspace.
     std::memset(static_cast<void*>(&sl.ws), 0, sizeof(sl.ws));
     sl.ws.reset();
-    sl.qp.resize(kMaxVars, 0, kZmpRows);
+    sl.qp.resize(kMaxN, 0, kZmpRows);
     sl.valid = false;
   }
 }
 
-template <typename S>
-int Wpg<S>::phase_slot_for(std::int64_t now_us) const {
+template <typename S, int kMaxN>
+int Wpg<S, kMaxN>::phase_slot_for(std::int64_t now_us) const {
   // now_us is on the 100 ms grid of init(): the offset in the step period of this sample.
   const std::int64_t i = (now_us - t_init_us_) / kSamplePeriodUs;
   return static_cast<int>(i % period_samples_);
 }
 
 
-template <typename S>
-WpgStatus Wpg<S>::check_input(const WpgInput<S>& in) const {
+template <typename S, int kMaxN>
+WpgStatus Wpg<S, kMaxN>::check_input(const WpgInput<S>& in) const {
   if (!finite3(in.force) || !finite3(in.torque)) return WpgStatus::kInvalidWrench;
   for (int i = 0; i < 3; ++i) {
     if (std::abs(in.force(i)) > st_.max_force || std::abs(in.torque(i)) > st_.max_torque) {
@@ -142,8 +145,8 @@ WpgStatus Wpg<S>::check_input(const WpgInput<S>& in) const {
   return WpgStatus::kOk;
 }
 
-template <typename S>
-void Wpg<S>::planned_state_at(const Plan<S>& p, std::int64_t t_us, AxisState<S> (&x)[2]) const {
+template <typename S, int kMaxN>
+void Wpg<S, kMaxN>::planned_state_at(const Plan<S>& p, std::int64_t t_us, AxisState<S> (&x)[2]) const {
   const std::int64_t dt = t_us - p.t0_us;
   const std::int64_t k = dt / kSamplePeriodUs;
   for (int a = 0; a < 2; ++a) {
@@ -158,8 +161,8 @@ void Wpg<S>::planned_state_at(const Plan<S>& p, std::int64_t t_us, AxisState<S> 
   }
 }
 
-template <typename S>
-void Wpg<S>::wrench_at(const Plan<S>& p, std::int64_t t_us, Vec3<S>& f, Vec3<S>& n) const {
+template <typename S, int kMaxN>
+void Wpg<S, kMaxN>::wrench_at(const Plan<S>& p, std::int64_t t_us, Vec3<S>& f, Vec3<S>& n) const {
   std::int64_t dt = t_us - p.t0_us;
   if (dt < 0) dt = 0;
   const std::int64_t k = dt / kSamplePeriodUs;
@@ -176,8 +179,8 @@ void Wpg<S>::wrench_at(const Plan<S>& p, std::int64_t t_us, Vec3<S>& f, Vec3<S>&
   n = (S(1) - a) * n0 + a * p.torque[ki];
 }
 
-template <typename S>
-void Wpg<S>::update_landed_feet(std::int64_t now_us) {
+template <typename S, int kMaxN>
+void Wpg<S, kMaxN>::update_landed_feet(std::int64_t now_us) {
   const Plan<S>& p = plans_.front();
   for (int j = 0; j < kMaxFootsteps; ++j) {
     const PlannedStep<S>& s = p.steps[j];
@@ -188,8 +191,8 @@ void Wpg<S>::update_landed_feet(std::int64_t now_us) {
   }
 }
 
-template <typename S>
-WpgStatus Wpg<S>::plan(const WpgInput<S>& in) {
+template <typename S, int kMaxN>
+WpgStatus Wpg<S, kMaxN>::plan(const WpgInput<S>& in) {
   if (!ready_) return WpgStatus::kNotReady;
   info_ = PlanInfo{};
   WpgStatus status = check_input(in);
@@ -234,7 +237,8 @@ WpgStatus Wpg<S>::plan(const WpgInput<S>& in) {
   info_.phase_slot = slot;
   const MatrixInputs<S> inputs = MatrixInputs<S>::of(cd_, sc);
   const bool reuse = st_.reuse_factorisations && ps.valid && ps.inputs == inputs;
-  assemble_mpc(st_, cd_, sc, pred_, x0, ref, ps.qp, reuse ? Assembly::kVectorsOnly : Assembly::kAll);
+  // Cannot fail: init() checked the mode's n against the capacity.
+  (void)assemble_mpc(st_, cd_, sc, pred_, x0, ref, ps.qp, reuse ? Assembly::kVectorsOnly : Assembly::kAll);
   ps.inputs = inputs;
   ps.valid = true;
   const int n = ps.qp.n;
@@ -261,8 +265,8 @@ WpgStatus Wpg<S>::plan(const WpgInput<S>& in) {
   return WpgStatus::kOk;
 }
 
-template <typename S>
-void Wpg<S>::fill_plan(const WpgInput<S>& in, const Schedule<S>& sc, Plan<S>& p) {
+template <typename S, int kMaxN>
+void Wpg<S, kMaxN>::fill_plan(const WpgInput<S>& in, const Schedule<S>& sc, Plan<S>& p) {
   const S T = seconds<S>(kSamplePeriodUs);
   AxisState<S> x0[2];
   planned_state_at(plans_.front(), in.now_us, x0);
@@ -307,8 +311,8 @@ void Wpg<S>::fill_plan(const WpgInput<S>& in, const Schedule<S>& sc, Plan<S>& p)
   p.right = right_;
 }
 
-template <typename S>
-WpgStatus Wpg<S>::sample(std::int64_t t_us, WpgReference<S>& out) {
+template <typename S, int kMaxN>
+WpgStatus Wpg<S, kMaxN>::sample(std::int64_t t_us, WpgReference<S>& out) {
   out = WpgReference<S>{};
   out.stamp_us = t_us;
   const Plan<S>& p = plans_.front();
@@ -375,7 +379,9 @@ WpgStatus Wpg<S>::sample(std::int64_t t_us, WpgReference<S>& out) {
   return out.plan_status;
 }
 
-template class Wpg<double>;
-template class Wpg<float>;
+template class Wpg<double, kMaxVars>;
+template class Wpg<float, kMaxVars>;
+template class Wpg<double, kVarsWithoutWrench>;
+template class Wpg<float, kVarsWithoutWrench>;
 
 }  // namespace cocarry::wpg

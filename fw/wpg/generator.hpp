@@ -46,12 +46,14 @@ struct PlanInfo {
   bool factorisation_reused{false};  ///< the slot's H and C matched: g / bounds-only solve
 };
 
-template <typename S>
+/// kMaxN: QP variable capacity. The default fits every mode; Wpg<S, kVarsWithoutWrench> runs the
+/// standard, leader and follower modes only (init() refuses kLeaderWithWrench) in far less memory.
+template <typename S, int kMaxN = kMaxVars>
 class Wpg {
  public:
-  using Problem = MpcProblem<S>;
-  using Workspace = qp::Workspace<S, kMaxVars, 0, kZmpRows>;
-  using Solution = qp::Solution<S, kMaxVars, 0, kZmpRows>;
+  using Problem = MpcProblem<S, kMaxN>;
+  using Workspace = qp::Workspace<S, kMaxN, 0, kZmpRows>;
+  using Solution = qp::Solution<S, kMaxN, 0, kZmpRows>;
 
   /// Validates the settings, stands the CoM over the middle of the feet at rest and plans once.
   /// now_us: start time; walking (if Settings::walk) starts after initial_double_support_us.
@@ -129,7 +131,9 @@ class Wpg {
   SwingCubic<S> swing_x_{}, swing_y_{}, swing_yaw_{};
 };
 
-extern template class Wpg<double>;
-extern template class Wpg<float>;
+extern template class Wpg<double, kMaxVars>;
+extern template class Wpg<float, kMaxVars>;
+extern template class Wpg<double, kVarsWithoutWrench>;
+extern template class Wpg<float, kVarsWithoutWrench>;
 
 }  // namespace cocarry::wpg

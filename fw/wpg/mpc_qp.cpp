@@ -5,8 +5,8 @@ namespace cocarry::wpg {
 namespace {
 
 /// H += w a a' (lower triangle, unless only the vectors are assembled), g += w b a.
-template <typename S>
-void accumulate(const SparseRow<S>& r, S w, bool matrices, MpcProblem<S>& qp) {
+template <typename S, int kN>
+void accumulate(const SparseRow<S>& r, S w, bool matrices, MpcProblem<S, kN>& qp) {
   for (int a = 0; a < r.nnz; ++a) {
     const int ia = r.idx[a];
     const S wa = w * r.val[a];
@@ -34,13 +34,14 @@ SparseRow<S> com_combination(const Condensing<S>& cd, int k, int axis, const Axi
 
 }  // namespace
 
-template <typename S>
-void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule<S>& sc,
+template <typename S, int kN>
+bool assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule<S>& sc,
                   const WrenchPrediction<S>& pred, const AxisState<S> (&x0)[2], const TrackingReference<S>& ref,
-                  MpcProblem<S>& qp, Assembly part) {
+                  MpcProblem<S, kN>& qp, Assembly part) {
   VarLayout lay;
   lay.wrench = st.mode == Mode::kLeaderWithWrench;
   const int n = lay.n();
+  if (n > kN) return false;
   const bool matrices = part == Assembly::kAll || qp.n != n || qp.m != kZmpRows;
   if (matrices) {
     qp.resize(n, 0, kZmpRows);
@@ -135,17 +136,24 @@ void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
   }
 
   // Mirror the lower triangle (the solver reads the lower one; tests and tools read both).
-  if (!matrices) return;
+  if (!matrices) return true;
   for (int c = 0; c < n; ++c) {
     for (int r = c + 1; r < n; ++r) qp.H(c, r) = qp.H(r, c);
   }
+  return true;
 }
 
-template void assemble_mpc<double>(const Settings<double>&, const Condensing<double>&, const Schedule<double>&,
-                                   const WrenchPrediction<double>&, const AxisState<double> (&)[2],
-                                   const TrackingReference<double>&, MpcProblem<double>&, Assembly);
-template void assemble_mpc<float>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
-                                  const WrenchPrediction<float>&, const AxisState<float> (&)[2],
-                                  const TrackingReference<float>&, MpcProblem<float>&, Assembly);
+template bool assemble_mpc<double, kMaxVars>(const Settings<double>&, const Condensing<double>&, const Schedule<double>&,
+                                         const WrenchPrediction<double>&, const AxisState<double> (&)[2],
+                                         const TrackingReference<double>&, MpcProblem<double, kMaxVars>&, Assembly);
+template bool assemble_mpc<double, kVarsWithoutWrench>(const Settings<double>&, const Condensing<double>&, const Schedule<double>&,
+                                         const WrenchPrediction<double>&, const AxisState<double> (&)[2],
+                                         const TrackingReference<double>&, MpcProblem<double, kVarsWithoutWrench>&, Assembly);
+template bool assemble_mpc<float, kMaxVars>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
+                                         const WrenchPrediction<float>&, const AxisState<float> (&)[2],
+                                         const TrackingReference<float>&, MpcProblem<float, kMaxVars>&, Assembly);
+template bool assemble_mpc<float, kVarsWithoutWrench>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
+                                         const WrenchPrediction<float>&, const AxisState<float> (&)[2],
+                                         const TrackingReference<float>&, MpcProblem<float, kVarsWithoutWrench>&, Assembly);
 
 }  // namespace cocarry::wpg

@@ -18,8 +18,10 @@
 
 namespace cocarry::wpg {
 
-template <typename S>
-using MpcProblem = qp::Problem<S, kMaxVars, 0, kZmpRows>;
+/// QP storage; kN: variable capacity (kMaxVars for every mode, kVarsWithoutWrench without eq. 22's
+/// wrench variables).
+template <typename S, int kN = kMaxVars>
+using MpcProblem = qp::Problem<S, kN, 0, kZmpRows>;
 
 /// Mode-specific reference of the tracking term for the samples 1..N.
 template <typename S>
@@ -75,17 +77,23 @@ enum class Assembly : std::uint8_t {
 /// is bit-identical for identical inputs. With Assembly::kVectorsOnly, H and C are left as they
 /// are (the caller guarantees they were assembled from equal MatrixInputs and the same Settings)
 /// and only the O(nnz) work per row remains (no O(nnz^2) Hessian products, no zeroing).
-template <typename S>
-void assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule<S>& sc,
+/// Returns false (and leaves `qp` alone) when the mode's n exceeds the capacity kN.
+template <typename S, int kN>
+bool assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule<S>& sc,
                   const WrenchPrediction<S>& pred, const AxisState<S> (&x0)[2], const TrackingReference<S>& ref,
-                  MpcProblem<S>& qp, Assembly part = Assembly::kAll);
+                  MpcProblem<S, kN>& qp, Assembly part = Assembly::kAll);
 
-extern template void assemble_mpc<double>(const Settings<double>&, const Condensing<double>&,
-                                          const Schedule<double>&, const WrenchPrediction<double>&,
-                                          const AxisState<double> (&)[2], const TrackingReference<double>&,
-                                          MpcProblem<double>&, Assembly);
-extern template void assemble_mpc<float>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
-                                         const WrenchPrediction<float>&, const AxisState<float> (&)[2],
-                                         const TrackingReference<float>&, MpcProblem<float>&, Assembly);
+extern template bool assemble_mpc<double, kMaxVars>(const Settings<double>&, const Condensing<double>&, const Schedule<double>&,
+                                                const WrenchPrediction<double>&, const AxisState<double> (&)[2],
+                                                const TrackingReference<double>&, MpcProblem<double, kMaxVars>&, Assembly);
+extern template bool assemble_mpc<double, kVarsWithoutWrench>(const Settings<double>&, const Condensing<double>&, const Schedule<double>&,
+                                                const WrenchPrediction<double>&, const AxisState<double> (&)[2],
+                                                const TrackingReference<double>&, MpcProblem<double, kVarsWithoutWrench>&, Assembly);
+extern template bool assemble_mpc<float, kMaxVars>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
+                                                const WrenchPrediction<float>&, const AxisState<float> (&)[2],
+                                                const TrackingReference<float>&, MpcProblem<float, kMaxVars>&, Assembly);
+extern template bool assemble_mpc<float, kVarsWithoutWrench>(const Settings<float>&, const Condensing<float>&, const Schedule<float>&,
+                                                const WrenchPrediction<float>&, const AxisState<float> (&)[2],
+                                                const TrackingReference<float>&, MpcProblem<float, kVarsWithoutWrench>&, Assembly);
 
 }  // namespace cocarry::wpg

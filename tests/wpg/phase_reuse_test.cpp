@@ -192,3 +192,35 @@ TEST(WpgPhaseReuse, ChangingVerticalForceRefactorises) {
   }
   EXPECT_EQ(reused, 0);
 }
+
+TEST(WpgCapacity, CompactGeneratorRefusesTheWrenchModeAndPlansLikeTheFullOne) {
+  // Wpg<S, kVarsWithoutWrench>: the same generator without room for eq. 22's wrench variables.
+  static w::Wpg<double, w::kVarsWithoutWrench> compact;
+  const w::FootPose<double> left{0.0, 0.095, 0.0}, right{0.0, -0.095, 0.0};
+  EXPECT_EQ(compact.init(w::Settings<double>::for_mode(w::Mode::kLeaderWithWrench), left, right, 0),
+            w::WpgStatus::kInvalidSettings);
+  EXPECT_LT(sizeof(compact) * 4, sizeof(fast()));
+  for (const w::Mode m : {w::Mode::kStandard, w::Mode::kLeader, w::Mode::kFollower}) {
+    const w::Settings<double> st = w::Settings<double>::for_mode(m);
+    ASSERT_EQ(compact.init(st, left, right, 0), w::WpgStatus::kOk);
+    ASSERT_EQ(fast().init(st, left, right, 0), w::WpgStatus::kOk);
+    double max_diff = 0;
+    for (std::int64_t t = 0; t <= 6000000; t += w::kSamplePeriodUs) {
+      w::WpgInput<double> in;
+      in.now_us = t;
+      in.force = V3(m == w::Mode::kFollower ? 20.0 : 0.0, 0.0, -50.0);
+      in.velocity_ref = Eigen::Vector2d(m == w::Mode::kFollower ? 0.0 : 0.1, 0.0);
+      ASSERT_EQ(compact.plan(in), w::WpgStatus::kOk);
+      ASSERT_EQ(fast().plan(in), w::WpgStatus::kOk);
+      for (int a = 0; a < 2; ++a) {
+        for (int k = 0; k <= w::kHorizon; ++k) {
+          max_diff = std::max(max_diff, std::abs(compact.current_plan().state[a][k](0) - fast().current_plan().state[a][k](0)));
+        }
+      }
+    }
+    EXPECT_LT(max_diff, 1e-9) << w::to_string(m);
+  }
+  std::printf("sizeof Wpg<double>: %zu B, Wpg<double, kVarsWithoutWrench>: %zu B; float: %zu B, %zu B\n",
+              sizeof(w::Wpg<double>), sizeof(compact), sizeof(w::Wpg<float>),
+              sizeof(w::Wpg<float, w::kVarsWithoutWrench>));
+}
