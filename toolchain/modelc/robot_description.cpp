@@ -331,7 +331,11 @@ LoadResult build(const std::string& urdf_file, const std::string& yaml_file, con
       controlled.push_back(jn);
     }
   } else {
-    controlled = pre.topological_moving_joints;
+    for (const std::string& jn : pre.topological_moving_joints) {
+      bool lock = false;
+      for (const std::string& pat : options.locked_joint_patterns) lock = lock || jn.find(pat) != std::string::npos;
+      if (!lock) controlled.push_back(jn);
+    }
   }
   for (const auto& kv : y.locked) {
     const urdf::JointConstSharedPtr j = model->getJoint(kv.first);
@@ -417,6 +421,22 @@ LoadResult build(const std::string& urdf_file, const std::string& yaml_file, con
     if (!(b.inertia.mass > 0.0))
       return fail(urdf_file, "link '" + b.link + "'", "moving-link-inertia",
                   "moving link has no inertia (neither it nor any link fixed to it has an <inertial>)");
+  }
+
+  // Mesh collisions, carried to the body each link is merged into.
+  for (const std::string& ln : pre.link_order) {
+    const urdf::LinkConstSharedPtr link = model->getLink(ln);
+    if (!link) continue;
+    const auto& w = where[ln];
+    for (const auto& col : link->collision_array) {
+      if (!col || !col->geometry || col->geometry->type != urdf::Geometry::MESH) continue;
+      const std::string file = static_cast<const urdf::Mesh*>(col->geometry.get())->filename;
+      CollisionMesh cm;
+      cm.link = ln;
+      cm.mesh = fs::path(file).stem().string();
+      cm.placement = compose(w.second, placement_of(col->origin));
+      d.bodies[static_cast<size_t>(w.first)].collisions.push_back(cm);
+    }
   }
 
   // Frames: every link, then the YAML frames.

@@ -33,6 +33,14 @@ struct BodyInertia {
 
 enum class JointKind { kFreeFlyer, kRevolute, kPrismatic };
 
+/// A mesh collision geometry of a URDF link, carried to the body it is merged into (the Bullet
+/// plant builds its colliders from these; the generated firmware model ignores them).
+struct CollisionMesh {
+  std::string link;          ///< URDF link it belongs to
+  std::string mesh;          ///< mesh file stem, e.g. "R_ANKLE_P_S" (no folder, no extension)
+  Placement placement;       ///< mesh frame in the body frame
+};
+
 struct Body {
   std::string link;          ///< URDF link whose frame is this body's frame
   std::string joint;         ///< URDF joint that moves it ("" for the floating base)
@@ -44,6 +52,7 @@ struct Body {
   double lower = 0.0, upper = 0.0;  ///< [rad | m] position limits (+-inf for continuous)
   double velocity = 0.0;     ///< [rad/s | m/s]
   double effort = 0.0;       ///< [N m | N]
+  std::vector<CollisionMesh> collisions;  ///< mesh collisions of this link and the links merged into it
 };
 
 enum class FrameKind { kLink, kForceSensor, kImu, kFoot, kHand, kGrasp, kOther };
@@ -91,6 +100,9 @@ struct LoadOptions {
   /// floored at kRepairMinMass, principal moments raised to satisfy the triangle inequality)
   /// and every repair is listed in RobotDescription::repairs. Off by default.
   bool repair_inertia = false;
+  /// Without a YAML joint list (load_urdf), moving joints whose name contains one of these
+  /// substrings are locked at 0 instead of controlled (e.g. {"THUMB", "INDEX", "LITTLE"} for hands).
+  std::vector<std::string> locked_joint_patterns;
 };
 inline constexpr double kRepairMinMass = 1e-3;        ///< [kg]
 inline constexpr double kRepairMinMoment = 1e-6;      ///< [kg m^2]
