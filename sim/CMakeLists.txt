@@ -8,7 +8,11 @@ find_package(PkgConfig REQUIRED)
 # Double precision Bullet (adds -DBT_USE_DOUBLE_PRECISION); CMake's FindBullet gives single precision.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(yaml-cpp REQUIRED)
-pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+# The robot is read by the model compiler's front end (toolchain/modelc), configured before sim/.
+if(NOT TARGET cocarry_urdf)
+  message(STATUS "sim: cocarry_urdf not built (COCARRY_BUILD_TOOLCHAIN=OFF): no SIL plant")
+  return()
+endif()
 
 get_filename_component(_jvrc1_default ${PROJECT_SOURCE_DIR}/../shared/models/jvrc1 ABSOLUTE)
 set(COCARRY_JVRC1_DIR "${_jvrc1_default}" CACHE PATH "JVRC-1 model folder (urdf/, convex/, rsdf/)")
@@ -21,7 +25,7 @@ cocarry_host_library(cocarry_sim_plant SOURCES
   plant/ft_sensors.cpp
   objects/carried_object.cpp
   human/human_partner.cpp
-  DEPS PkgConfig::BULLET PkgConfig::URDFDOM)
+  DEPS PkgConfig::BULLET cocarry_urdf)
 target_compile_definitions(cocarry_sim_plant PUBLIC COCARRY_JVRC1_DIR="${COCARRY_JVRC1_DIR}")
 
 cocarry_host_library(cocarry_sim_runner SOURCES

@@ -1,8 +1,8 @@
 #pragma once
-// Robot description for the SIL plant: the URDF parsed (urdfdom), fixed and locked joints merged
-// into their parent body, bodies in model order (URDF document order of the kept revolute joints).
-// This is the plant's small adapter over urdfdom: when the model compiler's shared front end
-// (toolchain/modelc) lands, only this file's loader changes.
+// Robot description for the SIL plant: the robot read by the model compiler's front end
+// (cocarry_urdf, toolchain/modelc: fixed and locked joints merged into their parent body, bodies in
+// model order = URDF order of the kept joints, made topological, inertias validated), converted to
+// the plant's types with the mesh collisions the front end carries for the plant.
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <string>
@@ -58,8 +58,11 @@ struct LoadOptions {
   std::vector<std::string> locked_joint_patterns{"THUMB", "INDEX", "LITTLE"};
 };
 
-/// Parses and validates the URDF. Returns false and fills `error` on a missing file, a malformed
-/// URDF, an unsupported joint type, a body with non-positive mass or an invalid inertia.
+/// Reads a URDF (every moving joint controlled except the locked patterns) or a robot YAML of the
+/// model compiler (toolchain/robots/*.yaml: its joint list and locks) through cocarry_urdf.
+/// Returns false and fills `error` on a missing file ("cannot open"), a malformed file
+/// ("malformed"), an unsupported joint type, a body with no mass or an invalid inertia (the
+/// front end's message naming the file, link or joint and the rule).
 bool load_robot_description(const std::string& urdf_path, const LoadOptions& options,
                             RobotDescription& out, std::string& error);
 

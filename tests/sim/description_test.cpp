@@ -87,5 +87,6 @@ TEST(SimDescription, BadInputIsRejectedWithAMessage) {
                              "<link name='b'/><joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
                              "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>";
   EXPECT_FALSE(load_robot_description(massless, LoadOptions{}, d, err));
-  EXPECT_NE(err.find("'b' has no mass"), std::string::npos) << err;
+  EXPECT_NE(err.find("'b'"), std::string::npos) << err;  // names the link and the front end's rule
+  EXPECT_NE(err.find("moving-link-inertia"), std::string::npos) << err;
 }
