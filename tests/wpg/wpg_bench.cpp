@@ -21,9 +21,11 @@ double thread_cpu_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-w::Wpg<double> g_wpg;
+w::Wpg<double> g_full;
+w::Wpg<double, w::kVarsWithoutWrench> g_compact;
 
-void BM_WpgTick(benchmark::State& state) {
+template <typename Gen>
+void tick_walks(benchmark::State& state, Gen& g_wpg) {
   const w::Mode mode = static_cast<w::Mode>(state.range(0));
   w::Settings<double> st = w::Settings<double>::for_mode(mode);
   const std::int64_t walk_us = st.initial_double_support_us + 40 * (st.single_support_us + st.double_support_us);
@@ -85,7 +87,12 @@ void BM_WpgTick(benchmark::State& state) {
   state.counters["reused_pct"] = 100.0 * static_cast<double>(reused) / static_cast<double>(ticks);
 }
 
+void BM_WpgTick(benchmark::State& state) { tick_walks(state, g_full); }
+/// The same ticks on the generator without room for the wrench variables (less memory).
+void BM_WpgTickCompact(benchmark::State& state) { tick_walks(state, g_compact); }
+
 }  // namespace
 
 BENCHMARK(BM_WpgTick)->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->UseManualTime()->Iterations(3210)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WpgTickCompact)->ArgName("mode")->Arg(0)->Arg(1)->Arg(3)->UseManualTime()->Iterations(3210)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
