@@ -443,7 +443,8 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   // What the feet should carry: the robot plus whatever the hands and body carry (the object's
   // weight minus what the human holds up).
   const double expected = sum.weight + (object_ ? sum.object_weight - sum.human_force_mean[2] : 0.0);
-  sum.ankle_error_pct = 100.0 * std::abs(sum.ankle_fz_sum - expected) / expected;
+  // Only over a full last second (a run the guard stopped early has no window: 0).
+  sum.ankle_error_pct = window > 0 ? 100.0 * std::abs(sum.ankle_fz_sum - expected) / expected : 0.0;
   sum.grasped = object_ && sc_.grasp != GraspType::kNone && grasp_done_ &&
                 static_cast<int>(grasp_ids_.size()) == static_cast<int>(sc_.grasp_hands.size());
   sum.grasp_message = grasp_message_;

@@ -33,6 +33,7 @@ void run_case(benchmark::State& state, const char* yaml) {
   sc.plant.solver_iterations = static_cast<int>(state.range(0));
   sc.plant.residual_threshold = state.range(1) > 0 ? std::pow(10.0, -static_cast<double>(state.range(1))) : 0.0;
   if (state.range(2)) sc.plant.limit_activation_margin = -1;  // all 32 limit constraints every step
+  sc.gravity_compensation = state.range(3) != 0;               // posture hold with static compensation
   RunSummary s;
   for (auto _ : state) {
     state.PauseTiming();
@@ -54,12 +55,14 @@ void run_case(benchmark::State& state, const char* yaml) {
 }
 
 void settings(benchmark::internal::Benchmark* b) {
-  // {solver iterations, early-exit threshold 10^-k (0 = off), all limits always in the solver}
-  b->Args({50, 0, 1});  // the straightforward setup of the reference
-  for (int it : {10, 20, 30, 50}) b->Args({it, 0, 0});
-  b->Args({50, 6, 0});
-  b->Args({50, 8, 0});
-  b->ArgNames({"iters", "exit_1e-k", "all_limits"})->Iterations(1)->Unit(benchmark::kSecond);
+  // {solver iterations, early-exit threshold 10^-k (0 = off), all limits always in the solver,
+  //  gravity-compensating posture hold}
+  b->Args({50, 0, 1, 0});  // the straightforward setup of the reference
+  for (int it : {10, 20, 30, 50}) b->Args({it, 0, 0, 0});
+  b->Args({20, 0, 0, 1});
+  b->Args({50, 6, 0, 0});
+  b->Args({50, 8, 0, 0});
+  b->ArgNames({"iters", "exit_1e-k", "all_limits", "gcomp"})->Iterations(1)->Unit(benchmark::kSecond);
 }
 
 void BM_Standing(benchmark::State& s) { run_case(s, kStand); }
