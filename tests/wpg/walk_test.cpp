@@ -13,7 +13,7 @@ namespace wt = cocarry::wpg::tools;
 namespace {
 
 w::Wpg<double>& generator() {
-  static w::Wpg<double> g;  // ~1 MB of static storage, reused by every test
+  static w::Wpg<double> g;  // ~10 MB of static storage, reused by every test
   return g;
 }
 

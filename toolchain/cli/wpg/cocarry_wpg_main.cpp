@@ -31,7 +31,7 @@ int usage() {
   return 2;
 }
 
-w::Wpg<double> g_wpg;  // static storage (about 1 MB)
+w::Wpg<double> g_wpg;  // static storage (about 10 MB: 16 QP slots of n = 102)
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
