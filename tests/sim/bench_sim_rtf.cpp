@@ -62,6 +62,7 @@ void settings(benchmark::internal::Benchmark* b) {
   b->Args({20, 0, 0, 1});
   b->Args({50, 6, 0, 0});
   b->Args({50, 8, 0, 0});
+  b->Args({20, 8, 0, 0});
   b->ArgNames({"iters", "exit_1e-k", "all_limits", "gcomp"})->Iterations(1)->Unit(benchmark::kSecond);
 }
 

@@ -51,10 +51,11 @@ LinkLoads run_and_measure(Runner& r, int window, Eigen::Vector3d& drift_in_torso
   return mean;
 }
 
-std::unique_ptr<Runner> load(const std::string& file) {
+std::unique_ptr<Runner> load(const std::string& file, double mass) {
   Scenario sc;
   std::string err;
   EXPECT_TRUE(load_scenario(std::string(COCARRY_SIM_SCENARIO_DIR) + "/" + file, sc, err)) << err;
+  if (mass > 0) sc.object.mass = mass;  // perturbed versions (SCENARIOS.md)
   auto r = Runner::create(sc, err);
   EXPECT_TRUE(r) << err;
   return r;
@@ -62,8 +63,11 @@ std::unique_ptr<Runner> load(const std::string& file) {
 
 }  // namespace
 
-TEST(SimBodyGrasp, FrontWrapBoxRestsOnTheForearmsAgainstTheChest) {
-  auto r = load("carry_box_front_wrap.yaml");
+class FrontWrap : public ::testing::TestWithParam<double> {};
+class Beam : public ::testing::TestWithParam<double> {};
+
+TEST_P(FrontWrap, BoxRestsOnTheForearmsAgainstTheChest) {
+  auto r = load("carry_box_front_wrap.yaml", GetParam());
   ASSERT_TRUE(r);
   Eigen::Vector3d drift;
   const LinkLoads l = run_and_measure(*r, 200, drift);  // last second
@@ -84,8 +88,8 @@ TEST(SimBodyGrasp, FrontWrapBoxRestsOnTheForearmsAgainstTheChest) {
   EXPECT_NEAR(p.ft_world(kFtRightFoot).f.z() + p.ft_world(kFtLeftFoot).f.z(), total, 0.01 * total);
 }
 
-TEST(SimBodyGrasp, BeamOnTheShoulderSharesItsWeightWithThePartnerAsTheStaticsPredict) {
-  auto r = load("pipe_shoulder.yaml");
+TEST_P(Beam, OnTheShoulderSharesItsWeightWithThePartnerAsTheStaticsPredict) {
+  auto r = load("pipe_shoulder.yaml", GetParam());
   ASSERT_TRUE(r);
   Eigen::Vector3d drift;
   const LinkLoads l = run_and_measure(*r, 200, drift);
@@ -111,3 +115,7 @@ TEST(SimBodyGrasp, BeamOnTheShoulderSharesItsWeightWithThePartnerAsTheStaticsPre
   EXPECT_LT(human_z, share(hi.x()) * 1.01);
   EXPECT_GT(human_z, 0.15 * mg);  // the partner really carries its part
 }
+
+// 0 = the scenario file's mass (5 kg box, 8 kg beam), then a heavier perturbed version.
+INSTANTIATE_TEST_SUITE_P(SimBodyGrasp, FrontWrap, ::testing::Values(0.0, 8.0));
+INSTANTIATE_TEST_SUITE_P(SimBodyGrasp, Beam, ::testing::Values(0.0, 12.0));
