@@ -391,7 +391,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
     if (human_) sum.human_force_max = std::max(sum.human_force_max, human_->last_wrench().f.norm());
     const double margin = cop_edge_margin();
     if (k == 0 || margin < sum.cop_edge_margin_min) sum.cop_edge_margin_min = margin;
-    if (sc_.guard && !sum.fell) {
+    if (sc_.guard && !sum.fell && t >= sc_.guard_after) {
       char buf[160] = "";
       if (margin < sc_.guard_cop_margin)
         std::snprintf(buf, sizeof buf, "dragged: centre of pressure %.1f mm from the support edge at t = %.3f s (partner force %.1f N)",

@@ -279,6 +279,7 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
     sc.guard = g.boolean("enabled", sc.guard);
     sc.guard_cop_margin = g.number("cop_margin", sc.guard_cop_margin);
     sc.guard_max_foot_slip = g.positive("max_foot_slip", sc.guard_max_foot_slip);
+    sc.guard_after = g.non_negative("after", sc.guard_after);
     g.finish();
   }
   if (s.has("log")) {

@@ -48,6 +48,7 @@ struct Scenario {
   bool guard = true;
   double guard_cop_margin = 0.005;   ///< [m] stop when the feet's centre of pressure is this close to the support edge
   double guard_max_foot_slip = 0.02; ///< [m] stop when a foot has slid this far
+  double guard_after = 0.2;          ///< [s] armed after this time (the contacts settle first)
   // logging
   int log_every_ticks = 1;
 };
