@@ -168,7 +168,7 @@ struct Workspace {
     v.x = x.data(); v.g = gs.data(); v.mult = mult.data(); v.slack = slack.data();
     v.d = d.data(); v.z = z.data(); v.r = r.data(); v.t = t.data(); v.rhs = rhs.data();
     v.lo = lo.data(); v.hi = hi.data(); v.mlo = mlo.data(); v.mhi = mhi.data(); v.viol = viol.data(); v.e = e.data();
-    v.active = active.data(); v.guess = guess.data();
+    v.active = active.data(); v.guess = guess.data(); v.codes = codes.data();
     v.row_state = row_state.data(); v.bound_state = bound_state.data();
     return v;
   }
@@ -190,7 +190,7 @@ struct Workspace {
   alignas(64) std::array<S, kCapIneq> row_scale{};
   alignas(64) std::array<S, kCapIneq + kMaxN> slack{}, lo{}, hi{}, mlo{}, mhi{}, viol{};
   alignas(64) std::array<S, 4 * kMaxN> e{};
-  std::array<std::int32_t, kMaxN> active{}, guess{};
+  std::array<std::int32_t, kMaxN> active{}, guess{}, codes{};
   std::array<std::uint8_t, kCapIneq> row_state{};
   std::array<std::uint8_t, kMaxN> bound_state{};
 };

@@ -83,6 +83,7 @@ struct WorkspaceView {
   S* e = nullptr;          ///< 4 n: scratch of the iterative refinement
   std::int32_t* active = nullptr;     ///< n, active list: constraint code (see dense_qp_core_impl.hpp)
   std::int32_t* guess = nullptr;      ///< n, warm-start active list
+  std::int32_t* codes = nullptr;      ///< n, scratch list of constraint codes
   std::uint8_t* row_state = nullptr;  ///< max_ineq: 0 inactive, kLower / kUpper active side
   std::uint8_t* bound_state = nullptr;  ///< max_n
 };

@@ -85,6 +85,10 @@ class GoldfarbIdnani {
                      S* d_next = nullptr);
   bool drop(int k);                                                    // remove active entry k
   bool add_without_step(std::int32_t c);  // used to rebuild a warm-start / equality set
+  // Adds codes(0), codes(1), ... (count of them, codes(k) a constraint code) without steps,
+  // skipping dependent ones; each add's pass over J2 also yields the next one's d.
+  template <typename Codes>
+  void add_without_steps(const Codes& codes, int count);
   // --- sub-problem -----------------------------------------------------------------------
   bool solve_active_subproblem();  // x, mult from J, R and the active right-hand sides
   bool solve_eqp(const S* grad, const S* rhs, S* x, S* u);  // the same for any gradient / rhs
@@ -407,6 +411,33 @@ bool GoldfarbIdnani<S>::add_without_step(std::int32_t c) {
 }
 
 template <typename S>
+template <typename Codes>
+void GoldfarbIdnani<S>::add_without_steps(const Codes& codes, int count) {
+  S* d = w_.d;
+  S* d_next = w_.r;  // free until the first sub-problem solve
+  bool d_known = false;
+  for (int k = 0; k < count; ++k) {
+    const std::int32_t c = codes(k);
+    if (!d_known) normal_dot_J(c, d);
+    d_known = false;
+    S d2sq = S(0);
+    for (int j = st_.q; j < n_; ++j) d2sq += d[j] * d[j];
+    if (st_.q >= n_ || !(d2sq > tol_dep_ * normal_sq(c))) continue;  // dependent: not added
+    const std::int32_t next = k + 1 < count ? codes(k + 1) : std::int32_t{-1};
+    const bool fuse = next >= 0 && code::kind(next) != code::kBound;
+    if (!add_direction(c, d, nullptr, fuse ? row_ptr(next) : nullptr, fuse ? d_next : nullptr)) continue;
+    if (fuse) {
+      if (sign_of(next) < S(0))
+        for (int j = 0; j < n_; ++j) d_next[j] = -d_next[j];
+      S* tmp = d;
+      d = d_next;
+      d_next = tmp;
+      d_known = true;
+    }
+  }
+}
+
+template <typename S>
 bool GoldfarbIdnani<S>::back_substitute(const S* rhs, S* out) const {
   // Column-oriented: contiguous columns of R.
   const int n = n_;
@@ -721,13 +752,17 @@ QpStatus GoldfarbIdnani<S>::run(std::uint8_t change, SolutionView<S>& out, Info&
     st_.q = 0;
     for (int i = 0; i < p_.m; ++i) w_.row_state[i] = 0;
     for (int i = 0; i < n; ++i) w_.bound_state[i] = 0;
-    for (int i = 0; i < p_.neq; ++i) add_without_step(code::make(code::kEq, i, 0));
+    add_without_steps([](int i) { return code::make(code::kEq, i, 0); }, p_.neq);
     st_.q_eq = st_.q;
-    if (set_.warm_start)
+    if (set_.warm_start) {
+      int count = 0;
       for (int k = 0; k < st_.guess_count; ++k) {
         const std::int32_t c = w_.guess[k];
-        if (code::kind(c) != code::kEq && sides_exist(c)) add_without_step(c);
+        if (code::kind(c) != code::kEq && sides_exist(c)) w_.codes[count++] = c;
       }
+      const std::int32_t* codes = w_.codes;
+      add_without_steps([codes](int k) { return codes[k]; }, count);
+    }
   }
   for (int i = 0; i < p_.m; ++i) set_masks(i, w_.row_state[i] != 0 ? std::uint8_t{kFree} : p_.row_flags[i]);
   for (int i = 0; i < n; ++i) set_masks(p_.m + i, w_.bound_state[i] != 0 ? std::uint8_t{kFree} : p_.bound_flags[i]);
