@@ -63,8 +63,8 @@ WpgStatus Wpg<S, kMaxN>::init(const Settings<S>& settings, const FootPose<S>& le
   const std::int64_t step_us = st_.single_support_us + st_.double_support_us;
   // H and C repeat every step, the active set (a ZMP row bound on its left or right side)
   // every second step: a whole gait cycle of slots when it fits, else one step, else one slot.
-  period_samples_ = 1;
-  if (step_us % kSamplePeriodUs == 0) {
+  period_samples_ = 1;  // also when standing for ever: every tick has the same H and C
+  if (st_.walk && step_us % kSamplePeriodUs == 0) {
     const std::int64_t step_samples = step_us / kSamplePeriodUs;
     if (2 * step_samples <= kPhaseWorkspaces) {
       period_samples_ = static_cast<int>(2 * step_samples);
