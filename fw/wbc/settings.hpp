@@ -49,6 +49,9 @@ struct WbcSettings {
   /// axis k of [v; w] (world-aligned); 0x3F = all six. A cleared bit releases that DOF.
   std::uint8_t contact_mask[kFeet] = {0x3F, 0x3F};
   S contact_velocity_damping = S(0);  ///< [1/s] eq. 43 + kd J qdot (0: eq. 43 exactly)
+  /// [1/s^2] Baumgarte position term: eq. 43 + kp (anchor - pose), the anchor latched when the
+  /// foot enters contact; corrects the model's second-order foot drift (0: eq. 43 exactly).
+  S contact_position_gain = S(0);
   S hold_velocity_damping = S(0);     ///< [1/s] same for the grasp pairs
   S guard_force = S(15);              ///< [N] squeeze: a grasp point stops above this force
   S failure_damping = S(20);          ///< [1/s] QP failure: qddot = -k qdot
@@ -67,7 +70,8 @@ struct WbcSettings {
     const bool pos = dt > S(0) && w_com >= S(0) && w_torso >= S(0) && w_swing >= S(0) && w_grasp >= S(0) &&
                      w_object >= S(0) && w_posture >= S(0) && w_lambda > S(0) && w_regularisation >= S(0) &&
                      friction_coefficient > S(0) && guard_force > S(0) && failure_damping >= S(0) &&
-                     torque_limit_scale > S(0) && contact_velocity_damping >= S(0) && hold_velocity_damping >= S(0);
+                     torque_limit_scale > S(0) && contact_velocity_damping >= S(0) && hold_velocity_damping >= S(0) &&
+                     contact_position_gain >= S(0) && std::isfinite(contact_position_gain);
     const bool masks = contact_mask[0] <= 0x3F && contact_mask[1] <= 0x3F;
     const bool counts = masks && generators >= 3 && generators <= kMaxGenerators && n_grasp >= 0 &&
                         n_grasp <= kMaxGraspPoints && (n_grasp == 0 || (object_anchor >= 0 && object_anchor < n_grasp));

@@ -109,6 +109,8 @@ class WholeBodyController {
   const DataT& data() const { return data_; }
   const WbcSettings<S>& settings() const { return settings_; }
   int num_variables() const { return nv_ + n_lambda_; }
+  /// Sole pose each contact's Baumgarte term pulls back to (valid while the foot is in contact).
+  const Pose& contact_anchor(int foot) const { return contact_anchor_[foot]; }
   /// Contact-point Jacobian^T times generators (nv x n_lambda) of the last tick (eq. 34).
   const Eigen::Matrix<S, kNv, kMaxLambda>& contact_map() const { return JtK_; }
 
@@ -147,6 +149,8 @@ class WholeBodyController {
   Eigen::Matrix<S, 3, kMaxGenerators> G_[kFeet];
   Eigen::Matrix<S, kNv, kMaxLambda> JtK_ = Eigen::Matrix<S, kNv, kMaxLambda>::Zero();
   Pose latched_pose_[kMaxGraspPoints];
+  Pose contact_anchor_[kFeet];        ///< sole pose when the foot entered contact (Baumgarte term)
+  bool anchor_valid_[kFeet] = {false, false};
 
   // One task's rows (at most 6) before they are accumulated into H, g.
   Eigen::Matrix<S, 6, kNv> task_A_ = Eigen::Matrix<S, 6, kNv>::Zero();

@@ -52,6 +52,7 @@ Status WholeBodyController<S, NB, NF>::configure(const ModelT& model, const WbcS
   out_.q_cmd = q_.template tail<kNj>();
   out_.status = WbcStatus::kOk;
   for (auto& p : latched_pose_) p = Pose{};
+  anchor_valid_[0] = anchor_valid_[1] = false;
   configured_ = true;
   return Status::kOk;
 }
@@ -75,6 +76,7 @@ Status WholeBodyController<S, NB, NF>::reset_state(const ConfigVector& q, const 
   q_.template segment<4>(3).normalize();
   v_ = v;
   q_last_good_ = q_;
+  anchor_valid_[0] = anchor_valid_[1] = false;  // the contacts re-anchor where the new state puts them
   ws_.reset();  // the previous active set belongs to another state
   return Status::kOk;
 }
@@ -288,16 +290,31 @@ void WholeBodyController<S, NB, NF>::build_constraints(const SubtaskConfig& cfg)
     for (int l = 0; l < n_lambda_; ++l) qp_.A(r, nv_ + l) = -JtK_(i, l);
     qp_.b(r) = -nle(i);
   }
-  // Contact constraints (eq. 43): J qdd = -Jdot qdot (- kd J qdot).
+  // Contact constraints (eq. 43): J qdd = -Jdot qdot (- kd J qdot + kp (anchor - pose)).
   for (int foot = 0; foot < kFeet; ++foot) {
-    if (!cfg.contact[foot]) continue;
+    const int frame = settings_.foot_frame[foot];
+    if (!cfg.contact[foot]) {
+      anchor_valid_[foot] = false;
+      continue;
+    }
+    if (!anchor_valid_[foot]) {  // contact begins here: this pose is where the foot stays
+      contact_anchor_[foot].R = data_.oRf[frame];
+      contact_anchor_[foot].p = data_.opf[frame];
+      anchor_valid_[foot] = true;
+    }
     const int slot = foot == 0 ? kSlotLeft : kSlotRight;
     Vec6 vel;
     vel.noalias() = J_[slot].leftCols(nv_).lazyProduct(v_.head(nv_));
+    Vec6 drift = Vec6::Zero();
+    if (settings_.contact_position_gain > S(0)) {
+      drift.template head<3>() = contact_anchor_[foot].p - data_.opf[frame];
+      drift.template tail<3>() = orientation_error<S>(contact_anchor_[foot].R, data_.oRf[frame]);
+    }
     for (int k = 0; k < 6; ++k) {
       if ((settings_.contact_mask[foot] & (1u << k)) == 0) continue;  // released by the selection
       for (int c = 0; c < nv_; ++c) qp_.A(r, c) = J_[slot](k, c);
-      qp_.b(r) = -bias_[slot](k) - settings_.contact_velocity_damping * vel(k);
+      qp_.b(r) = -bias_[slot](k) - settings_.contact_velocity_damping * vel(k) +
+                 settings_.contact_position_gain * drift(k);
       ++r;
     }
   }

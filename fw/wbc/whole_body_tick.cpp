@@ -60,6 +60,10 @@ template <typename S>
 Status robot_default_tick_settings(TickSettings<S>& s) {
   const Status st = robot_default_settings(s.wbc);
   if (!ok(st)) return st;
+  // Position-level contact drift correction on (critically damped, 400 1/s^2): the tick runs for
+  // hours, the second-order drift of eq. 35 (~2e-5 m per second of motion) must not sum.
+  s.wbc.contact_position_gain = S(400);
+  s.wbc.contact_velocity_damping = S(40);
   const model::RobotTables& t = model::robot::kTables;
   s.ankle_sensor_frame[0] = model::find_frame(t, "LeftFootForceSensor");
   s.ankle_sensor_frame[1] = model::find_frame(t, "RightFootForceSensor");

@@ -2,6 +2,10 @@
 // the solution satisfies the full dynamics M qdd + nle = S' tau + J' f (checked with RNEA, not
 // with the CRBA/nle the controller used), lambda >= 0 keeps forces in the friction cone, torque
 // and joint limits hold.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "tests/wbc/physics_check.hpp"
 #include "tests/wbc/wbc_fixture.hpp"
 
@@ -37,6 +41,39 @@ TEST(WbcDynamics, DoubleSupportTickSatisfiesContactAndDynamics) {
   model::update_frame_placements(rig.model, d0);
   EXPECT_LT((d.opf[kLeftFoot] - d0.opf[kLeftFoot]).norm(), 5e-5);
   EXPECT_LT((d.opf[kRightFoot] - d0.opf[kRightFoot]).norm(), 5e-5);
+}
+
+TEST(WbcDynamics, BaumgarteTermRemovesTheFootDrift) {
+  // Same motion with the position-level contact term (kp = 400 1/s^2, kd = 2 sqrt(kp) = 40 1/s):
+  // the second-order drift of eq. 35 is pulled back to the anchor every tick instead of summing.
+  auto drift_after = [](double kp) {
+    WbcSettings<double> s = test_settings();
+    s.contact_position_gain = kp;
+    s.contact_velocity_damping = 2.0 * std::sqrt(kp);
+    Rig rig(s);
+    rig.ref.com += Vec3(0.02, -0.01, -0.01);
+    double worst_dyn = 0;
+    TestModel::ConfigVector q = rig.wbc->output().q;
+    TestModel::TangentVector v = rig.wbc->output().v;
+    for (int k = 0; k < 200; ++k) {
+      rig.wbc->update(rig.ref);
+      EXPECT_EQ(rig.wbc->output().status, WbcStatus::kOk);
+      worst_dyn = std::max(worst_dyn, check_tick_physics(rig.model, *rig.wbc, q, v, subtask(WbcState::kDoubleSupport)).dynamics);
+      q = rig.wbc->output().q;
+      v = rig.wbc->output().v;
+    }
+    EXPECT_LT(worst_dyn, 1e-8);  // the term changes the contact rows only, not the physics
+    TestData d, d0;
+    model::forward_kinematics(rig.model, d, q);
+    model::update_frame_placements(rig.model, d);
+    model::forward_kinematics(rig.model, d0, rig.q0);
+    model::update_frame_placements(rig.model, d0);
+    return std::max((d.opf[kLeftFoot] - d0.opf[kLeftFoot]).norm(), (d.opf[kRightFoot] - d0.opf[kRightFoot]).norm());
+  };
+  const double plain = drift_after(0.0), corrected = drift_after(400.0);
+  std::printf("foot drift after 1 s: eq. 43 %.3e m, with the Baumgarte term %.3e m\n", plain, corrected);
+  EXPECT_GT(plain, 1e-6);  // the drift exists without the term
+  EXPECT_LT(corrected, 1e-8);  // measured 2.8e-10 m (plain: 2.0e-5 m)
 }
 
 TEST(WbcDynamics, SingleSupportTickCarriesTheRobotOnOneFoot) {
