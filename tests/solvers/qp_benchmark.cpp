@@ -124,6 +124,45 @@ void BM_MpcWarmDrift(benchmark::State& state) {
   }
 }
 
+// WBC pattern: the problem of seed 300000 with g drifting (g += 0.02 N per tick), solved with
+// kAllChanged + warm_start (everything refactorised, the previous active rows re-added), each
+// tick timed from the same starting workspace kRepeats times.
+void BM_WbcWarmAllChanged(benchmark::State& state) {
+  auto problem = std::make_unique<WbcQp>();
+  auto ws = std::make_unique<WbcWs>();
+  auto saved = std::make_unique<WbcWs>();
+  auto sol = std::make_unique<WbcSol>();
+  const qptest::GeneratedQp q = qptest::generate_qp(300000, 88, 12, 200);
+  for (auto _ : state) {
+    qptest::load_into(q, *problem);
+    Settings settings;
+    settings.warm_start = true;
+    Info info;
+    ws->reset();
+    solve(*problem, settings, *ws, *sol, info);  // tick 0 (cold)
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> N(0.0, 1.0);
+    Stats s;
+    for (int k = 0; k < kProblems / 5; ++k) {
+      for (int i = 0; i < problem->n; ++i) problem->g(i) += 0.02 * N(rng);
+      *saved = *ws;
+      double best = 1e30;
+      for (int r = 0; r < kRepeats; ++r) {
+        *ws = *saved;
+        const auto t0 = Clock::now();
+        const QpStatus st = solve(*problem, settings, *ws, *sol, info, kAllChanged);
+        const auto t1 = Clock::now();
+        benchmark::DoNotOptimize(st);
+        best = std::min(best, std::chrono::duration<double, std::micro>(t1 - t0).count());
+      }
+      if (info.status != QpStatus::kOptimal) ++s.failures;
+      s.us.push_back(best);
+      s.iterations.push_back(info.iterations);
+    }
+    report(state, s);
+  }
+}
+
 // Plain Google Benchmark loop on one problem (seed 100000), cold each time.
 void BM_MpcColdOne(benchmark::State& state) {
   auto problem = std::make_unique<MpcQp>();
@@ -144,5 +183,6 @@ void BM_MpcColdOne(benchmark::State& state) {
 BENCHMARK(BM_MpcCold)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WbcCold)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MpcWarmDrift)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WbcWarmAllChanged)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MpcColdOne)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
