@@ -44,10 +44,11 @@ Averages run(Runner& r, int window) {
   return a;
 }
 
-std::unique_ptr<Runner> load(const std::string& file) {
+std::unique_ptr<Runner> load(const std::string& file, double mass) {
   Scenario sc;
   std::string err;
   EXPECT_TRUE(load_scenario(std::string(COCARRY_SIM_SCENARIO_DIR) + "/" + file, sc, err)) << err;
+  if (mass > 0) sc.object.mass = mass;  // perturbed versions (SCENARIOS.md)
   auto r = Runner::create(sc, err);
   EXPECT_TRUE(r) << err;
   return r;
@@ -66,8 +67,11 @@ double predicted_partner_z(const Averages& a, double mg, const Eigen::Vector3d& 
 
 }  // namespace
 
-TEST(SimStatics, TableSharedAcrossItsLengthLoadsTheWristsAsTheMomentBalancePredicts) {
-  auto r = load("table.yaml");
+class Table : public ::testing::TestWithParam<double> {};
+class Bucket : public ::testing::TestWithParam<double> {};
+
+TEST_P(Table, SharedAcrossItsLengthLoadsTheWristsAsTheMomentBalancePredicts) {
+  auto r = load("table.yaml", GetParam());
   ASSERT_TRUE(r);
   const Averages a = run(*r, 200);
   ASSERT_EQ(r->grasp_ids().size(), 2u);
@@ -89,8 +93,8 @@ TEST(SimStatics, TableSharedAcrossItsLengthLoadsTheWristsAsTheMomentBalancePredi
   EXPECT_NEAR(p.ft_world(kFtRightHand).f.z(), p.ft_world(kFtLeftHand).f.z(), 0.05 * mg);
 }
 
-TEST(SimStatics, BucketHandleSharedSideBySideSplitsTheWeightByTheMomentBalance) {
-  auto r = load("bucket.yaml");
+TEST_P(Bucket, HandleSharedSideBySideSplitsTheWeightByTheMomentBalance) {
+  auto r = load("bucket.yaml", GetParam());
   ASSERT_TRUE(r);
   const Averages a = run(*r, 200);
   ASSERT_EQ(r->grasp_ids().size(), 1u);
@@ -106,3 +110,7 @@ TEST(SimStatics, BucketHandleSharedSideBySideSplitsTheWeightByTheMomentBalance) 
   EXPECT_GT(a.human.z(), 0.2 * mg);   // a real share each
   EXPECT_LT(a.human.z(), 0.8 * mg);
 }
+
+// 0 = the scenario file's mass (10 kg table, 6 kg bucket), then a heavier perturbed version.
+INSTANTIATE_TEST_SUITE_P(SimStatics, Table, ::testing::Values(0.0, 15.0));
+INSTANTIATE_TEST_SUITE_P(SimStatics, Bucket, ::testing::Values(0.0, 10.0));
