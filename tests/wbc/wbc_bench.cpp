@@ -7,14 +7,18 @@
 // References move every tick, so every tick is a real solve. Reported per tick: wall and thread
 // CPU time median / p99 / max, the FIRST timed tick separately (cold caches after set-up), the
 // index of the slowest tick, minor page faults and involuntary context switches inside timed
-// ticks, and the QP's active-set changes per tick (warm start: mostly 0).
+// ticks, user-mode instructions per tick where the VM exposes a PMU, and the QP's active-set
+// changes per tick (warm start: 0 in these cases, see active_constraints).
 //
 //   wbc_bench                                Google Benchmark, counters in us
 //   wbc_bench --ticks N {ds|ss|tick|tickss}  N ticks of one case after set-up and warm-up, for
 //       valgrind --tool=callgrind --toggle-collect='*WholeBodyController*update*' wbc_bench --ticks 200 ds
 //       valgrind --tool=callgrind --toggle-collect='*WholeBodyTick*update*' wbc_bench --ticks 200 tick
+#include <linux/perf_event.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -186,6 +190,22 @@ double thread_cpu_us() {
   return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
 }
 
+/// User-mode retired instructions of this thread (perf_event_open; -1 when not permitted).
+int open_instruction_counter() {
+  perf_event_attr a{};
+  a.type = PERF_TYPE_HARDWARE;
+  a.size = sizeof(a);
+  a.config = PERF_COUNT_HW_INSTRUCTIONS;
+  a.exclude_kernel = 1;
+  a.exclude_hv = 1;
+  return static_cast<int>(syscall(SYS_perf_event_open, &a, 0, -1, -1, 0));
+}
+std::uint64_t read_counter(int fd) {
+  std::uint64_t v = 0;
+  if (fd < 0 || read(fd, &v, sizeof(v)) != static_cast<ssize_t>(sizeof(v))) return 0;
+  return v;
+}
+
 struct Faults {
   long minor = 0, involuntary = 0;
 };
@@ -198,25 +218,29 @@ Faults faults_now() {
 template <typename Case, typename Before>
 void measure(benchmark::State& state, Case& c, Before before) {
   // Preallocated and touched: no page fault of the recording itself.
-  std::vector<double> us(200000, 0.0), cpu_us(200000, 0.0);
+  std::vector<double> us(200000, 0.0), cpu_us(200000, 0.0), instr(200000, 0.0);
   std::size_t n = 0;
+  static const int counter_fd = open_instruction_counter();
   int failures = 0, changes = 0, changes_max = 0, reused = 0;
   long minor_faults = 0, switches = 0;
   double active = 0;
   for (auto _ : state) {
     before(c);
     const Faults f0 = faults_now();
+    const std::uint64_t i0 = read_counter(counter_fd);
     const double c0 = thread_cpu_us();
     const auto t0 = std::chrono::steady_clock::now();
     failures += c.tick() == WbcStatus::kOk ? 0 : 1;
     const auto t1 = std::chrono::steady_clock::now();
     const double c1 = thread_cpu_us();
+    const std::uint64_t i1 = read_counter(counter_fd);
     const Faults f1 = faults_now();
     const double d = std::chrono::duration<double>(t1 - t0).count();
     state.SetIterationTime(d);
     if (n < us.size()) {
       us[n] = d * 1e6;
       cpu_us[n] = c1 - c0;
+      instr[n] = static_cast<double>(i1 - i0);
       ++n;
     }
     minor_faults += f1.minor - f0.minor;
@@ -230,9 +254,14 @@ void measure(benchmark::State& state, Case& c, Before before) {
   if (n == 0) return;
   const double first = us[0], first_cpu = cpu_us[0];
   const std::size_t slowest = static_cast<std::size_t>(std::max_element(us.begin(), us.begin() + n) - us.begin());
-  std::vector<double> w(us.begin(), us.begin() + n), cpu(cpu_us.begin(), cpu_us.begin() + n);
+  // Instructions of the slowest tick next to the median and maximum count: a deterministic code
+  // path shows the same count in its slowest tick (the time went elsewhere: VM, cache, sibling).
+  const double instr_slowest = instr[slowest];
+  std::vector<double> w(us.begin(), us.begin() + n), cpu(cpu_us.begin(), cpu_us.begin() + n),
+      ins(instr.begin(), instr.begin() + n);
   std::sort(w.begin(), w.end());
   std::sort(cpu.begin(), cpu.end());
+  std::sort(ins.begin(), ins.end());
   auto pct = [](const std::vector<double>& x, double p) {
     return x[static_cast<std::size_t>(p * static_cast<double>(x.size() - 1))];
   };
@@ -243,6 +272,11 @@ void measure(benchmark::State& state, Case& c, Before before) {
   state.counters["cpu_median_us"] = pct(cpu, 0.5);
   state.counters["cpu_p99_us"] = pct(cpu, 0.99);
   state.counters["cpu_max_us"] = cpu.back();
+  if (counter_fd >= 0) {  // no PMU in most VMs: the counters are then left out
+    state.counters["instr_median"] = pct(ins, 0.5);
+    state.counters["instr_max"] = ins.back();
+    state.counters["instr_slowest_tick"] = instr_slowest;
+  }
   state.counters["first_us"] = first;
   state.counters["first_cpu_us"] = first_cpu;
   state.counters["slowest_tick"] = static_cast<double>(slowest);
