@@ -30,6 +30,7 @@ std::unique_ptr<Plant> Plant::create(const RobotDescription& desc, const PlantSe
   btContactSolverInfo& si = w.getSolverInfo();
   si.m_numIterations = settings.solver_iterations;
   si.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  if (settings.articulated_warmstart) si.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
   si.m_erp = settings.contact_erp;
   si.m_erp2 = settings.contact_erp;
   si.m_leastSquaresResidualThreshold = settings.residual_threshold;

@@ -114,6 +114,7 @@ void parse_plant(Section s, PlantSettings& p) {
   if (p.solver_iterations < 1) fail(s.get("solver_iterations"), "key 'plant.solver_iterations': must be >= 1");
   p.residual_threshold = s.non_negative("residual_threshold", p.residual_threshold);
   p.contact_erp = s.positive("contact_erp", p.contact_erp);
+  p.articulated_warmstart = s.boolean("warmstart", p.articulated_warmstart);
   p.ground_friction = s.positive("ground_friction", p.ground_friction);
   p.build.hull_shapes = s.string("collision_shapes", "boxes") == "hulls";
   p.servo.latency_ticks = s.integer("latency_ticks", p.servo.latency_ticks);

@@ -7,7 +7,7 @@ robot:
   position: [0.0, 0.0]
   yaw: 0.0
 plant:
-  solver_iterations: 20
+  solver_iterations: 10
 controller:
   kind: posture_hold
   gravity_compensation: true   # static torques of torso, neck and arms (+ wrist loads) as feedforward

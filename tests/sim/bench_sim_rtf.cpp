@@ -34,6 +34,7 @@ void run_case(benchmark::State& state, const char* yaml) {
   sc.plant.residual_threshold = state.range(1) > 0 ? std::pow(10.0, -static_cast<double>(state.range(1))) : 0.0;
   if (state.range(2)) sc.plant.limit_activation_margin = -1;  // all 32 limit constraints every step
   sc.gravity_compensation = state.range(3) != 0;               // posture hold with static compensation
+  sc.plant.articulated_warmstart = state.range(4) != 0;        // warm-started multibody contact rows
   RunSummary s;
   for (auto _ : state) {
     state.PauseTiming();
@@ -56,14 +57,16 @@ void run_case(benchmark::State& state, const char* yaml) {
 
 void settings(benchmark::internal::Benchmark* b) {
   // {solver iterations, early-exit threshold 10^-k (0 = off), all limits always in the solver,
-  //  gravity-compensating posture hold}
-  b->Args({50, 0, 1, 0});  // the straightforward setup of the reference
-  for (int it : {10, 20, 30, 50}) b->Args({it, 0, 0, 0});
-  b->Args({20, 0, 0, 1});
-  b->Args({50, 6, 0, 0});
-  b->Args({50, 8, 0, 0});
-  b->Args({20, 8, 0, 0});
-  b->ArgNames({"iters", "exit_1e-k", "all_limits", "gcomp"})->Iterations(1)->Unit(benchmark::kSecond);
+  //  gravity-compensating posture hold, articulated warm starting}
+  b->Args({50, 0, 1, 0, 0});  // the straightforward setup of the reference
+  for (int it : {10, 20, 30, 50}) b->Args({it, 0, 0, 0, 0});
+  for (int it : {10, 15, 20}) b->Args({it, 0, 0, 0, 1});
+  b->Args({20, 0, 0, 1, 0});
+  b->Args({50, 6, 0, 0, 0});
+  b->Args({50, 8, 0, 0, 0});
+  b->Args({20, 8, 0, 0, 0});
+  b->Args({50, 8, 0, 0, 1});
+  b->ArgNames({"iters", "exit_1e-k", "all_limits", "gcomp", "warm"})->Iterations(1)->Unit(benchmark::kSecond);
 }
 
 void BM_Standing(benchmark::State& s) { run_case(s, kStand); }
