@@ -14,6 +14,7 @@ cocarry_add_test(test_wbc_states SOURCES test_wbc_states.cpp DEPS cocarry_wbc_te
 if(DEFINED COCARRY_ROBOT AND TARGET cocarry_wpg_tools)
   # The firmware robot (JVRC-1) with the WPG leader's reference.
   cocarry_add_test(test_wbc_jvrc1 SOURCES test_wbc_jvrc1.cpp DEPS cocarry_wbc cocarry_wpg_tools LABELS unit)
+  cocarry_add_test(test_wbc_tick_walk SOURCES test_wbc_tick_walk.cpp DEPS cocarry_wbc cocarry_wpg_tools LABELS unit)
 endif()
 if(DEFINED COCARRY_ROBOT)
   # The whole-body tick (estim -> stabilizer -> QP) on the kinematic loop, double and float.
