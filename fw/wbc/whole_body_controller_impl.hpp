@@ -19,6 +19,12 @@ Eigen::Matrix<S, 3, 3> rotation_z(S yaw) {
   R << c, -s, S(0), s, c, S(0), S(0), S(0), S(1);
   return R;
 }
+/// Scalar 3-vector cross product. Eigen's packet cross product loads 4 lanes from a 3-vector,
+/// which GCC 12 rejects for float on aarch64 (-Warray-bounds, read past the object).
+template <typename S, typename A, typename B>
+Eigen::Matrix<S, 3, 1> cross(const A& a, const B& b) {
+  return Eigen::Matrix<S, 3, 1>(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
+}
 }  // namespace detail
 
 template <typename S, int NB, int NF>
@@ -254,13 +260,20 @@ void WholeBodyController<S, NB, NF>::build_objective(const References& ref, cons
       task_A_.template block<3, 1>(0, i) = J.template block<3, 1>(0, i) + J.template block<3, 1>(3, i).cross(r);
       task_A_.template block<3, 1>(3, i) = J.template block<3, 1>(3, i);
     }
-    Vec6 vel_o;
-    vel_o << vel_a.template head<3>() + w.cross(r), w;
-    Vec6 bias_o;
-    bias_o << bias_[slot].template head<3>() + bias_[slot].template tail<3>().cross(r) + w.cross(w.cross(r)),
-        bias_[slot].template tail<3>();
-    Vec6 err;
-    err << ref.object.p - po, orientation_error<S>(ref.object.R, Ro);
+    // Element-wise (no comma initialisers of 3-vectors: see detail::cross).
+    const Vec3 alpha_bias = bias_[slot].template tail<3>();
+    const Vec3 wr = detail::cross<S>(w, r);
+    const Vec3 lin_bias = detail::cross<S>(alpha_bias, r) + detail::cross<S>(w, wr);
+    const Vec3 rot_err = orientation_error<S>(ref.object.R, Ro);
+    Vec6 vel_o, bias_o, err;
+    for (int i = 0; i < 3; ++i) {
+      vel_o(i) = vel_a(i) + wr(i);
+      vel_o(3 + i) = w(i);
+      bias_o(i) = bias_[slot](i) + lin_bias(i);
+      bias_o(3 + i) = alpha_bias(i);
+      err(i) = ref.object.p(i) - po(i);
+      err(3 + i) = rot_err(i);
+    }
     const Vec6 a_des =
         desired_acceleration<S, 6>(err, zero6, vel_o, zero6, settings_.object.stiffness, settings_.object.b());
     task_b_ = a_des - bias_o;
