@@ -290,6 +290,38 @@ void measure(benchmark::State& state, Case& c, Before before) {
   state.counters["active_constraints"] = active / dn;
 }
 
+/// The same deterministic case (set-up, warm-up, kTicks ticks) run kRepeats times; each tick's
+/// cost is its minimum over the runs (the solver benchmark's recipe, applied per tick), so a
+/// host-side descheduling of the VM that lands on one run does not count as the tick's cost.
+/// Reports median / p99 / max of those per-tick minima.
+template <typename Case, typename Before>
+void min_of_repeats(benchmark::State& state, Case& c, bool single, Before before) {
+  constexpr int kRepeats = 5;
+  constexpr std::size_t kTicks = 2000;
+  std::vector<double> best(kTicks, 1e30);
+  int failures = 0;
+  for (auto _ : state) {
+    for (int r = 0; r < kRepeats; ++r) {
+      if (!c.init(single)) return state.SkipWithError("set-up failed");
+      for (std::size_t k = 0; k < kTicks; ++k) {
+        before(c);
+        const auto t0 = std::chrono::steady_clock::now();
+        failures += c.tick() == WbcStatus::kOk ? 0 : 1;
+        const auto t1 = std::chrono::steady_clock::now();
+        best[k] = std::min(best[k], std::chrono::duration<double>(t1 - t0).count() * 1e6);
+      }
+    }
+  }
+  std::vector<double> w = best;
+  std::sort(w.begin(), w.end());
+  auto pct = [&](double p) { return w[static_cast<std::size_t>(p * static_cast<double>(w.size() - 1))]; };
+  state.counters["min5_median_us"] = pct(0.5);
+  state.counters["min5_p99_us"] = pct(0.99);
+  state.counters["min5_max_us"] = w.back();
+  state.counters["min5_first_us"] = best[0];
+  state.counters["qp_failures"] = failures;
+}
+
 void BM_WbcTickHoldDoubleSupport(benchmark::State& state) {
   BareCase& c = bare_case();
   if (!c.init(false)) return state.SkipWithError("set-up failed");
@@ -310,10 +342,22 @@ void BM_WholeBodyTickSingleSupport(benchmark::State& state) {
   if (!c.init(true)) return state.SkipWithError("set-up failed");
   measure(state, c, [](TickCase& t) { t.synthesise(); });
 }
+void BM_MinOf5WbcHoldDS(benchmark::State& state) { min_of_repeats(state, bare_case(), false, [](BareCase&) {}); }
+void BM_MinOf5WbcSS(benchmark::State& state) { min_of_repeats(state, bare_case(), true, [](BareCase&) {}); }
+void BM_MinOf5TickHoldDS(benchmark::State& state) {
+  min_of_repeats(state, tick_case(), false, [](TickCase& t) { t.synthesise(); });
+}
+void BM_MinOf5TickSS(benchmark::State& state) {
+  min_of_repeats(state, tick_case(), true, [](TickCase& t) { t.synthesise(); });
+}
 BENCHMARK(BM_WbcTickHoldDoubleSupport)->UseManualTime()->Iterations(4000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WbcTickSingleSupport)->UseManualTime()->Iterations(4000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WholeBodyTickHoldDS)->UseManualTime()->Iterations(4000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WholeBodyTickSingleSupport)->UseManualTime()->Iterations(4000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MinOf5WbcHoldDS)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MinOf5WbcSS)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MinOf5TickHoldDS)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MinOf5TickSS)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
