@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/runner/runner.hpp"
+#include "tests/sim/scenario_runner.hpp"
 
 using namespace cocarry::sim;
 
@@ -51,23 +52,13 @@ LinkLoads run_and_measure(Runner& r, int window, Eigen::Vector3d& drift_in_torso
   return mean;
 }
 
-std::unique_ptr<Runner> load(const std::string& file, double mass) {
-  Scenario sc;
-  std::string err;
-  EXPECT_TRUE(load_scenario(std::string(COCARRY_SIM_SCENARIO_DIR) + "/" + file, sc, err)) << err;
-  if (mass > 0) sc.object.mass = mass;  // perturbed versions (SCENARIOS.md)
-  auto r = Runner::create(sc, err);
-  EXPECT_TRUE(r) << err;
-  return r;
-}
-
 }  // namespace
 
 class FrontWrap : public ::testing::TestWithParam<double> {};
 class Beam : public ::testing::TestWithParam<double> {};
 
 TEST_P(FrontWrap, BoxRestsOnTheForearmsAgainstTheChest) {
-  auto r = load("carry_box_front_wrap.yaml", GetParam());
+  auto r = load_scenario_runner("carry_box_front_wrap.yaml", GetParam());
   ASSERT_TRUE(r);
   Eigen::Vector3d drift;
   const LinkLoads l = run_and_measure(*r, 200, drift);  // last second
@@ -89,7 +80,7 @@ TEST_P(FrontWrap, BoxRestsOnTheForearmsAgainstTheChest) {
 }
 
 TEST_P(Beam, OnTheShoulderSharesItsWeightWithThePartnerAsTheStaticsPredict) {
-  auto r = load("pipe_shoulder.yaml", GetParam());
+  auto r = load_scenario_runner("pipe_shoulder.yaml", GetParam());
   ASSERT_TRUE(r);
   Eigen::Vector3d drift;
   const LinkLoads l = run_and_measure(*r, 200, drift);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sim/runner/runner.hpp"
+#include "tests/sim/scenario_runner.hpp"
 
 using namespace cocarry::sim;
 
@@ -44,16 +45,6 @@ Averages run(Runner& r, int window) {
   return a;
 }
 
-std::unique_ptr<Runner> load(const std::string& file, double mass) {
-  Scenario sc;
-  std::string err;
-  EXPECT_TRUE(load_scenario(std::string(COCARRY_SIM_SCENARIO_DIR) + "/" + file, sc, err)) << err;
-  if (mass > 0) sc.object.mass = mass;  // perturbed versions (SCENARIOS.md)
-  auto r = Runner::create(sc, err);
-  EXPECT_TRUE(r) << err;
-  return r;
-}
-
 // Moment balance of the object about the robot's grasp point, component along `axis` (horizontal,
 // perpendicular to the robot-partner line): (p_h - p_r) x f_h + (c - p_r) x m g = 0 solved for f_h,z.
 double predicted_partner_z(const Averages& a, double mg, const Eigen::Vector3d& axis) {
@@ -71,7 +62,7 @@ class Table : public ::testing::TestWithParam<double> {};
 class Bucket : public ::testing::TestWithParam<double> {};
 
 TEST_P(Table, SharedAcrossItsLengthLoadsTheWristsAsTheMomentBalancePredicts) {
-  auto r = load("table.yaml", GetParam());
+  auto r = load_scenario_runner("table.yaml", GetParam());
   ASSERT_TRUE(r);
   const Averages a = run(*r, 200);
   ASSERT_EQ(r->grasp_ids().size(), 2u);
@@ -94,7 +85,7 @@ TEST_P(Table, SharedAcrossItsLengthLoadsTheWristsAsTheMomentBalancePredicts) {
 }
 
 TEST_P(Bucket, HandleSharedSideBySideSplitsTheWeightByTheMomentBalance) {
-  auto r = load("bucket.yaml", GetParam());
+  auto r = load_scenario_runner("bucket.yaml", GetParam());
   ASSERT_TRUE(r);
   const Averages a = run(*r, 200);
   ASSERT_EQ(r->grasp_ids().size(), 1u);

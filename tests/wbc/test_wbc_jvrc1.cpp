@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "fw/wbc/robot_wbc.hpp"
+#include "fw/wbc/whole_body_tick.hpp"
 #include "toolchain/cli/wpg/walk_runner.hpp"
 #include "tests/wbc/physics_check.hpp"
 
@@ -59,15 +60,9 @@ Jvrc& rig() {
   return *r;
 }
 
+// The walking subtask for the WPG's support phase: the firmware tick's own selection.
 WbcState walking_state(wpg::SupportPhase p, bool hold) {
-  switch (p) {
-    case wpg::SupportPhase::kLeftSingleSupport:
-      return hold ? WbcState::kHoldLeftSingleSupport : WbcState::kLeftSingleSupport;
-    case wpg::SupportPhase::kRightSingleSupport:
-      return hold ? WbcState::kHoldRightSingleSupport : WbcState::kRightSingleSupport;
-    case wpg::SupportPhase::kDoubleSupport: break;
-  }
-  return hold ? WbcState::kHoldDoubleSupport : WbcState::kDoubleSupport;
+  return WholeBodyTick<double>::select_state(hold ? WbcState::kHoldDoubleSupport : WbcState::kDoubleSupport, p);
 }
 
 }  // namespace
