@@ -13,7 +13,7 @@
 namespace cocarry::sil {
 namespace {
 
-/// Child process: an ideal-servo plant answering every command datagram until 300 ms of silence.
+/// Child process: an ideal-servo plant answering every command datagram until 1 s of silence.
 [[noreturn]] void run_plant(std::uint16_t plant_port, std::uint16_t controller_port) {
   auto link = std::make_unique<UdpPlantLink>();
   if (link->open(plant_port, controller_port) != Status::kOk) _exit(2);
@@ -23,7 +23,7 @@ namespace {
   sensors->accel[2] = 9.81;
   int answered = 0;
   for (;;) {
-    if (!link->wait_commands(hal::Nanoseconds{answered == 0 ? 3'000'000'000 : 300'000'000})) {
+    if (!link->wait_commands(hal::Nanoseconds{answered == 0 ? 3'000'000'000 : 1'000'000'000})) {
       _exit(answered > 0 ? 0 : 3);
     }
     port->receive_commands(*cmd);
@@ -63,11 +63,18 @@ TEST(SilUdp, TwoProcessesExchangeFramesOverLoopback) {
   c->joints[3].q_ref = 0.7;  // R_KNEE
   // handshake: the child may not have bound its socket yet when the first datagram leaves
   bool up = false;
-  for (int attempt = 0; attempt < 20 && !up; ++attempt) {
+  int attempts = 0;
+  for (; attempts < 20 && !up; ++attempts) {
     ASSERT_EQ(board->write(*c), Status::kOk);
     up = board->wait_next_frame() == Status::kOk;
   }
   ASSERT_TRUE(up);
+  // A handshake write that timed out may still be answered late (a slow child under qemu): drain
+  // those answers (until one 200 ms timeout) so every frame below answers its own command.
+  if (attempts > 1) {
+    while (board->wait_next_frame() == Status::kOk) {
+    }
+  }
   board->read(*s);
   int ok = 0;
   Status last = Status::kNotReady;
