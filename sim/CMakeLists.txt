@@ -33,10 +33,14 @@ cocarry_host_library(cocarry_sim_runner SOURCES
   runner/runner.cpp
   runner/run_log.cpp
   runner/static_compensation.cpp
-  DEPS cocarry_sim_plant cocarry_sil yaml-cpp)
+  runner/firmware_loop.cpp
+  runner/support_polygon.cpp
+  runner/firmware_metrics.cpp
+  DEPS cocarry_sim_plant cocarry_sil cocarry_app yaml-cpp)
 target_compile_definitions(cocarry_sim_runner PUBLIC COCARRY_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 add_executable(cocarry-sil cli/cocarry_sil_main.cpp)
 target_compile_options(cocarry-sil PRIVATE -Wall -Wextra)
-target_link_libraries(cocarry-sil PRIVATE cocarry_sim_runner)
+# The allocation interposer counts heap use inside the firmware's tasks (summary.json).
+target_link_libraries(cocarry-sil PRIVATE cocarry_sim_runner cocarry_alloc_guard)
 

@@ -7,10 +7,13 @@ endif()
 set(_wbc_sources stabilizer.cpp)
 if(DEFINED COCARRY_ROBOT)
   # The firmware robot's controller (double and float), compiled with the firmware flags.
-  # ... and the whole-body tick (estim -> stabilizer -> QP) the cyclic executive calls.
+  # ... and the whole-body stage (stabilizer -> QP) the application calls.
   list(APPEND _wbc_sources robot_wbc.cpp wbc_instance_double.cpp wbc_instance_float.cpp whole_body_tick.cpp)
 endif()
 set(_wbc_deps cocarry_model cocarry_qp cocarry_estim)
+if(TARGET cocarry_estim_robot)
+  list(APPEND _wbc_deps cocarry_estim_robot)
+endif()
 if(TARGET cocarry_core)
   list(APPEND _wbc_deps cocarry_core)
 endif()

@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <cstdlib>
 #include <string>
 
+#include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/runner.hpp"
 
 namespace {
@@ -18,7 +20,8 @@ int usage() {
                "  --quiet        no progress output\n"
                "  --duration S   override the scenario's duration [s]\n"
                "exit status: 0 ok, 1 the robot fell, 2 bad usage or scenario, 3 cannot write output,\n"
-               "             4 stopped by the tip-over guard (the robot was being dragged over: summary.json stop_reason)\n";
+               "             4 stopped by the tip-over guard (the robot was being dragged over: summary.json stop_reason),\n"
+               "             5 the firmware entered its safe stop (summary.json firmware.safe_stop_reason)\n";
   return 2;
 }
 
@@ -26,6 +29,8 @@ int usage() {
 
 int main(int argc, char** argv) {
   using namespace cocarry::sim;
+  // Heap allocations inside the firmware's tasks are counted and reported (summary.json).
+  set_allocation_probe(+[]() -> std::uint64_t { return cocarry::testing::allocation_totals().allocations; });
   if (argc < 3 || std::string(argv[1]) != "run") return usage();
   std::string scenario_path = argv[2], out_dir;
   bool realtime = false, quiet = false;
@@ -35,7 +40,15 @@ int main(int argc, char** argv) {
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
     else if (a == "--realtime") realtime = true;
     else if (a == "--quiet") quiet = true;
-    else if (a == "--duration" && i + 1 < argc) duration = std::stod(argv[++i]);
+    else if (a == "--duration" && i + 1 < argc) {
+      char* end = nullptr;
+      const char* v = argv[++i];
+      duration = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !(duration > 0) || duration > 3600) {
+        std::cerr << "cocarry-sil: --duration must be a number of seconds in (0, 3600], got '" << v << "'\n";
+        return 2;
+      }
+    }
     else return usage();
   }
   if (out_dir.empty()) return usage();
@@ -68,5 +81,5 @@ int main(int argc, char** argv) {
   if (!quiet) std::cout << s.to_json();
   std::cerr << "cocarry-sil: wrote " << csv << " and " << json << "\n";
   if (s.stopped) std::cerr << "cocarry-sil: " << s.stop_reason << "\n";
-  return s.fell ? 1 : s.stopped ? 4 : 0;
+  return s.fell ? 1 : s.stopped ? 4 : s.safe_stopped ? 5 : 0;
 }

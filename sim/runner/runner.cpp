@@ -31,11 +31,51 @@ void json_num(std::ostringstream& o, const char* key, double v, bool comma = tru
   o << "  \"" << key << "\": " << buf << (comma ? ",\n" : "\n");
 }
 
+void json_timing(std::ostringstream& o, const TaskTiming& t) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "{\"name\": \"%s\", \"count\": %lu, \"overruns\": %lu, \"skipped\": %lu, \"min_us\": %.3f, "
+                "\"mean_us\": %.3f, \"max_us\": %.3f, \"p99_upper_us\": %.3f, \"budget_us\": %.1f}",
+                t.name.c_str(), t.count, t.overruns, t.skipped, t.min_us, t.mean_us, t.max_us, t.p99_upper_us, t.budget_us);
+  o << buf;
+}
+
 }  // namespace
 
 std::string RunSummary::to_json() const {
   std::ostringstream o;
   o << "{\n  \"scenario\": \"" << scenario << "\",\n";
+  o << "  \"controller\": \"" << controller << "\",\n";
+  if (controller == "firmware") {
+    o << "  \"firmware\": {\n";
+    o << "    \"allocations_after_init\": " << allocations_after_init << ",\n";
+    o << "    \"safe_stopped\": " << (safe_stopped ? "true" : "false") << ", \"safe_stop_reason\": \"" << safe_stop_reason
+      << "\", \"final_phase\": \"" << final_phase << "\",\n";
+    o << "    \"mode_rejections\": " << mode_rejections << ",\n";
+    char buf[1024];
+    std::snprintf(buf, sizeof buf,
+                  "    \"activation_time_s\": %.3f, \"ticks_active\": %ld, \"plan_failures\": %ld, "
+                  "\"sensor_fault_ticks\": %ld, \"controller_fault_ticks\": %ld, \"steps\": %ld,\n"
+                  "    \"com_tracking_rms_mm\": %.3f, \"com_tracking_max_mm\": %.3f,\n"
+                  "    \"zmp_margin_min_m\": %.4f, \"zmp_outside_ticks\": %ld,\n"
+                  "    \"com_rel_feet_start_m\": [%.5f, %.5f], \"com_rel_feet_end_m\": [%.5f, %.5f],\n"
+                  "    \"travel_m\": %.4f, \"yaw_change_rad\": %.4f,\n"
+                  "    \"partner_force_mean_N\": %.3f, \"partner_distance_m\": {\"mean\": %.4f, \"min\": %.4f, \"max\": %.4f},\n"
+                  "    \"tick_us\": {\"median\": %.2f, \"p99\": %.2f, \"max\": %.2f},\n",
+                  fw.activation_time, fw.ticks_active, fw.plan_failures, fw.sensor_fault_ticks, fw.controller_fault_ticks,
+                  fw.steps, fw.com_rms_mm, fw.com_max_mm, fw.zmp_margin_min_m, fw.zmp_outside_ticks, fw.com_rel_start[0],
+                  fw.com_rel_start[1], fw.com_rel_end[0], fw.com_rel_end[1], fw.travel_m, fw.final_yaw, fw.partner_force_mean,
+                  fw.partner_distance_mean, fw.partner_distance_min, fw.partner_distance_max, fw.tick_us_median,
+                  fw.tick_us_p99, fw.tick_us_max);
+    o << buf << "    \"frame\": ";
+    json_timing(o, frame);
+    o << ",\n    \"tasks\": [";
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      o << (i ? ",\n      " : "\n      ");
+      json_timing(o, tasks[i]);
+    }
+    o << "]\n  },\n";
+  }
   json_num(o, "duration_s", duration);
   json_num(o, "ticks", static_cast<double>(ticks));
   json_num(o, "plant_steps", static_cast<double>(plant_steps));
@@ -79,6 +119,20 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
 
   // Postures: default standing posture, overridden by the scenario; the controller's target.
   std::map<std::string, double> posture = default_standing_posture();
+  if (sc.controller == ControllerKind::kFirmware) {
+    // The firmware in the loop; the robot is set down in its standing posture (as an operator
+    // would before power-on; the start-up ramp covers the rest, scenario postures included).
+    app::ModeCommand initial;
+    std::vector<ModeEvent> events;
+    for (const auto& m : sc.modes) {
+      if (m.t <= 0.0) initial = m.mode;
+      else events.push_back({m.t, m.mode});
+    }
+    r->firmware_ = FirmwareLoop::create(r->board_, initial, sc.ramp_time, std::move(events), error);
+    if (!r->firmware_) return nullptr;
+    const model::RobotTables& t = model::robot::kTables;
+    for (int j = 0; j < model::kNjoints; ++j) posture[t.bodies[j + 1].joint] = r->firmware_->app().standing_posture(j);
+  }
   for (const auto& [k, v] : sc.posture) posture[k] = v;
   r->q0_.assign(static_cast<std::size_t>(n), 0.0);
   for (const auto& [k, v] : posture) {
@@ -252,8 +306,13 @@ void Runner::try_grasp() {
 }
 
 void Runner::before_step() {
-  if (!object_) return;
   const double t = plant_->time();
+  for (const Push& push : sc_.pushes) {
+    if (t >= push.t && t < push.t + push.duration) {
+      plant_->robot().body->addBaseForce(btVector3(push.force.x(), push.force.y(), push.force.z()));
+    }
+  }
+  if (!object_) return;
   const double dt = plant_->settings().dt;
   if (!grasp_done_ && t >= sc_.grasp_time) try_grasp();
   if (t < sc_.grasp_time) {
@@ -272,6 +331,12 @@ void Runner::before_step() {
 }
 
 void Runner::tick() {
+  if (firmware_) {
+    // Lockstep: the board's wait steps the plant, then one minor frame of the executive.
+    firmware_->step(plant_->time());
+    frame_ = firmware_->app().frame();
+    return;
+  }
   board_.wait_next_frame();
   board_.read(frame_);
   cmd_.stamp = frame_.cycle.stamp;
@@ -290,6 +355,7 @@ void Runner::log_columns(RunLog& log) const {
     c.push_back(a);
   for (const auto& n : plant_->joint_names()) c.push_back("q_" + n);
   for (const auto& n : plant_->joint_names()) c.push_back("tau_" + n);
+  if (firmware_) log_firmware_columns(c);
   log.set_columns(std::move(c));
 }
 
@@ -330,6 +396,7 @@ void Runner::log_row(RunLog& log) const {
   r.push_back(hs);
   for (double q : s.q) r.push_back(q);
   for (double t : s.tau) r.push_back(t);
+  if (firmware_) log_firmware_row(r);
   log.add_row(std::move(r));
 }
 
@@ -360,9 +427,76 @@ double Runner::cop_edge_margin() const {
   return std::min({cop.x() - lo.x(), hi.x() - cop.x(), cop.y() - lo.y(), hi.y() - cop.y()});
 }
 
+void Runner::log_firmware_columns(std::vector<std::string>& c) const {
+  for (const char* a : {"fw_phase", "fw_behaviour", "fw_support", "fw_wbc_state", "fw_tick_status", "fw_plan_status",
+                        "fw_com_ref_x", "fw_com_ref_y", "fw_com_ref_z", "fw_com_target_x", "fw_com_target_y",
+                        "fw_com_est_x", "fw_com_est_y", "fw_zmp_ref_x", "fw_zmp_ref_y", "fw_zmp_est_x", "fw_zmp_est_y",
+                        "zmp_x", "zmp_y", "fw_dcm_err_x", "fw_dcm_err_y", "fw_hext_fx", "fw_hext_fy", "fw_hext_fz",
+                        "fw_hext_nx", "fw_hext_ny", "fw_hext_nz", "fw_lfoot_x", "fw_lfoot_y", "fw_rfoot_x", "fw_rfoot_y",
+                        "fw_encoder_err", "fw_qp_iterations"})
+    c.push_back(a);
+  for (int i = 0; i < exec::kTaskCount; ++i) c.push_back(std::string("us_") + exec::to_string(static_cast<exec::TaskId>(i)));
+}
+
+void Runner::log_firmware_row(std::vector<double>& r) const {
+  // References and estimates in the plant's world (the firmware's odometry frame mapped once at
+  // activation, see firmware_metrics.hpp).
+  const app::TelemetryRecord& m = firmware_->app().last_record();
+  for (double v : {double(m.phase), double(m.behaviour), double(m.support), double(m.wbc_state), double(m.tick_status),
+                   double(m.plan_status)})
+    r.push_back(v);
+  auto plant_xy = [&](double x, double y, double z = 0.0) {
+    const double p[3] = {x, y, z};
+    return metrics_.aligned() ? metrics_.to_plant(p) : Eigen::Vector3d(x, y, z);
+  };
+  const Eigen::Vector3d cref = plant_xy(m.com_ref[0], m.com_ref[1], m.com_ref[2]);
+  const Eigen::Vector3d ctgt = plant_xy(m.com_target[0], m.com_target[1]);
+  const Eigen::Vector3d cest = plant_xy(m.com_est[0], m.com_est[1]);
+  const Eigen::Vector3d zref = plant_xy(m.zmp_ref[0], m.zmp_ref[1]);
+  const Eigen::Vector3d zest = plant_xy(m.zmp_meas[0], m.zmp_meas[1]);
+  const Eigen::Vector3d lf = plant_xy(m.left_foot[0], m.left_foot[1]), rf = plant_xy(m.right_foot[0], m.right_foot[1]);
+  for (double v : {cref.x(), cref.y(), cref.z(), ctgt.x(), ctgt.y(), cest.x(), cest.y(), zref.x(), zref.y(), zest.x(),
+                   zest.y(), metrics_.zmp().x(), metrics_.zmp().y(), m.dcm_error[0], m.dcm_error[1]})
+    r.push_back(v);
+  for (double v : m.h_ext) r.push_back(v);
+  for (double v : {lf.x(), lf.y(), rf.x(), rf.y(), m.encoder_error, double(m.qp_iterations)}) r.push_back(v);
+  for (int i = 0; i < exec::kTaskCount; ++i)
+    r.push_back(1e-3 * static_cast<double>(firmware_->last_task_ns(static_cast<exec::TaskId>(i))));
+}
+
+void Runner::fill_firmware_summary(RunSummary& sum) const {
+  const FirmwareLoop& f = *firmware_;
+  sum.fw = metrics_.finish();
+  sum.allocations_after_init = f.allocations();
+  sum.mode_rejections = f.rejected_mode_events() + static_cast<long>(f.app().rejected_requests());
+  sum.final_phase = app::to_string(f.app().phase());
+  const exec::Executive<ThreadCpuClock>& e = f.executive();
+  sum.safe_stopped = e.safe_stopped();
+  sum.safe_stop_reason = exec::to_string(e.safe_stop_reason());
+  auto timing = [](const core::PerfCounter& c, unsigned long skipped) {
+    TaskTiming t;
+    t.name = c.name() ? c.name() : "?";
+    t.count = c.count();
+    t.overruns = c.overruns();
+    t.skipped = skipped;
+    t.min_us = 1e-3 * static_cast<double>(c.min().count());
+    t.mean_us = 1e-3 * static_cast<double>(c.mean().count());
+    t.max_us = 1e-3 * static_cast<double>(c.max().count());
+    t.p99_upper_us = 1e-3 * static_cast<double>(c.quantile_upper_bound(0.99).count());
+    t.budget_us = 1e-3 * static_cast<double>(c.budget().count());
+    return t;
+  };
+  for (int i = 0; i < exec::kTaskCount; ++i) {
+    const auto id = static_cast<exec::TaskId>(i);
+    sum.tasks.push_back(timing(e.perf(id), e.skipped(id)));
+  }
+  sum.frame = timing(e.frame_perf(), 0);
+}
+
 RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   RunSummary sum;
   sum.scenario = sc_.name;
+  sum.controller = firmware_ ? "firmware" : "posture_hold";
   Plant& p = *plant_;
   const double g = p.settings().gravity;
   sum.weight = desc_.total_mass * g;
@@ -381,17 +515,30 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   };
   const double cpu0 = cpu_now();
   auto last_progress = 0.0;
+  double fell_at = -1;
   for (long k = 0; k < ticks; ++k) {
     tick();
     const double t = p.time();
+    if (firmware_) {
+      app::TelemetryRecord rec;
+      while (ok(firmware_->app().telemetry().pop(rec))) {
+        std::int64_t frame_ns = 0;
+        for (int i = 0; i < exec::kTaskCount; ++i) frame_ns += firmware_->last_task_ns(static_cast<exec::TaskId>(i));
+        metrics_.add(t, p, rec, human_.get(), frame_ns, sc_.duration);
+      }
+    }
     const Eigen::Isometry3d base = p.robot().body_pose(0);
-    if (base.translation().z() < 0.6 * base_z0 || base.linear()(2, 2) < std::cos(0.6)) sum.fell = true;
+    if (base.translation().z() < 0.6 * base_z0 || base.linear()(2, 2) < std::cos(0.6)) {
+      if (!sum.fell) fell_at = t;
+      sum.fell = true;
+    }
+    if (firmware_ && sum.fell && t > fell_at + 0.5) break;  // nothing more to learn
     sum.max_foot_drift_mm = std::max({sum.max_foot_drift_mm, 1e3 * (p.frame_pose("rfsensor").translation() - rf0).norm(),
                                       1e3 * (p.frame_pose("lfsensor").translation() - lf0).norm()});
     if (human_) sum.human_force_max = std::max(sum.human_force_max, human_->last_wrench().f.norm());
     const double margin = cop_edge_margin();
     if (k == 0 || margin < sum.cop_edge_margin_min) sum.cop_edge_margin_min = margin;
-    if (sc_.guard && !sum.fell && t >= sc_.guard_after) {
+    if (!firmware_ && sc_.guard && !sum.fell && t >= sc_.guard_after) {
       char buf[160] = "";
       if (margin < sc_.guard_cop_margin)
         std::snprintf(buf, sizeof buf, "dragged: centre of pressure %.1f mm from the support edge at t = %.3f s (partner force %.1f N)",
@@ -448,6 +595,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   sum.grasped = object_ && sc_.grasp != GraspType::kNone && grasp_done_ &&
                 static_cast<int>(grasp_ids_.size()) == static_cast<int>(sc_.grasp_hands.size());
   sum.grasp_message = grasp_message_;
+  if (firmware_) fill_firmware_summary(sum);
   if (object_) sum.object_travel = (object_->pose().translation() - object_start_.translation()).head<2>().norm();
   const hal::BusHealth& h = board_.health();
   sum.board_frames_ok = h.frames_ok;

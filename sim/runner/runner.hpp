@@ -20,6 +20,8 @@
 #include "sim/human/human_partner.hpp"
 #include "sim/objects/carried_object.hpp"
 #include "sim/plant/plant.hpp"
+#include "sim/runner/firmware_loop.hpp"
+#include "sim/runner/firmware_metrics.hpp"
 #include "sim/runner/run_log.hpp"
 #include "sim/runner/scenario.hpp"
 #include "sim/runner/static_compensation.hpp"
@@ -35,8 +37,16 @@ struct RunOptions {
   double progress_every = 1.0;    ///< [s] of simulated time between progress lines
 };
 
+/// Per-task execution times of the firmware's executive (its perf counters) [us].
+struct TaskTiming {
+  std::string name;
+  unsigned long count = 0, overruns = 0, skipped = 0;
+  double min_us = 0, mean_us = 0, max_us = 0, p99_upper_us = 0, budget_us = 0;
+};
+
 struct RunSummary {
   std::string scenario;
+  std::string controller;         ///< "firmware" (fw/app under fw/exec) or "posture_hold"
   double duration = 0;            ///< [s] simulated
   long ticks = 0, plant_steps = 0;
   double wall_time = 0;           ///< [s]
@@ -62,6 +72,15 @@ struct RunSummary {
   double human_force_max = 0;     ///< max |f| over the run [N]
   double object_travel = 0;       ///< object displacement in x,y over the run [m]
   unsigned board_frames_ok = 0, board_errors = 0;
+  // Firmware runs only:
+  long long allocations_after_init = -1;  ///< heap allocations inside the executive's frames (-1: not counted)
+  bool safe_stopped = false;
+  std::string safe_stop_reason;
+  std::string final_phase;
+  long mode_rejections = 0;
+  FirmwareFigures fw;
+  std::vector<TaskTiming> tasks;
+  TaskTiming frame;
   std::string to_json() const;
 };
 
@@ -71,6 +90,8 @@ class Runner {
   ~Runner();
 
   void set_controller(Controller c) { controller_ = std::move(c); }
+  /// The firmware in the loop (nullptr for a posture-hold scenario).
+  FirmwareLoop* firmware() { return firmware_.get(); }
   /// The default posture-hold controller's command for time t.
   void posture_hold(const hal::SensorFrame& in, double t, hal::CommandFrame& out) const;
   /// Runs the whole scenario; fills `log` when given.
@@ -96,6 +117,9 @@ class Runner {
   void try_grasp();
   void log_columns(RunLog& log) const;
   void log_row(RunLog& log) const;
+  void log_firmware_columns(std::vector<std::string>& c) const;
+  void log_firmware_row(std::vector<double>& r) const;
+  void fill_firmware_summary(RunSummary& sum) const;
   /// Distance [m] of the feet's centre of pressure (from the ankle F/T) inside the support
   /// rectangle of both soles (negative: outside); +inf when the feet carry nothing.
   double cop_edge_margin() const;
@@ -112,6 +136,8 @@ class Runner {
   std::vector<double> q0_, q_target_;
   std::vector<int> bus_of_model_;
   Controller controller_;
+  std::unique_ptr<FirmwareLoop> firmware_;
+  FirmwareMetrics metrics_;
   std::unique_ptr<StaticCompensation> compensation_;
   mutable std::vector<double> tau_comp_;
 

@@ -109,6 +109,47 @@ std::map<std::string, double> joint_map(const YAML::Node& n, const std::string& 
   return m;
 }
 
+// controller.modes: [{t: 0, behaviour: stand|lead|follow, hold: bool, vx, vy, yaw_rate}, ...]
+void parse_modes(const YAML::Node& n, Scenario& sc) {
+  if (!n.IsSequence()) fail(n, "key 'controller.modes': expected a list of {t, behaviour, ...}");
+  double last = -1e300;
+  for (const auto& e : n) {
+    Section m(e, "controller.modes[]");
+    ScheduledMode sm;
+    sm.t = m.non_negative("t", 0);
+    if (sm.t < last) fail(e, "key 'controller.modes[].t': times must not decrease");
+    last = sm.t;
+    const std::string b = m.string("behaviour", "stand");
+    if (b == "stand") sm.mode.behaviour = app::Behaviour::kStand;
+    else if (b == "lead") sm.mode.behaviour = app::Behaviour::kLead;
+    else if (b == "follow") sm.mode.behaviour = app::Behaviour::kFollow;
+    else fail(m.get("behaviour"), "key 'controller.modes[].behaviour': expected stand, lead or follow, got '" + b + "'");
+    sm.mode.hold = m.boolean("hold", false);
+    sm.mode.vx = m.number("vx", 0);
+    sm.mode.vy = m.number("vy", 0);
+    sm.mode.yaw_rate = m.number("yaw_rate", 0);
+    const Status st = app::ModeLimits{}.check(sm.mode);
+    if (!ok(st)) fail(e, std::string("controller.modes[]: the firmware refuses this mode (") + to_string(st) + ")");
+    m.finish();
+    sc.modes.push_back(sm);
+  }
+}
+
+// pushes: [{t, duration, force: [fx, fy, fz]}, ...] on the pelvis, world axes.
+void parse_pushes(const YAML::Node& n, Scenario& sc) {
+  if (!n.IsSequence()) fail(n, "key 'pushes': expected a list of {t, duration, force}");
+  for (const auto& e : n) {
+    Section p(e, "pushes[]");
+    Push push;
+    push.t = p.non_negative("t", 0);
+    push.duration = p.positive("duration", push.duration);
+    if (!p.has("force")) fail(e, "key 'pushes[].force': required");
+    push.force = as_vec3(p.get("force"), "pushes[].force");
+    p.finish();
+    sc.pushes.push_back(push);
+  }
+}
+
 void parse_plant(Section s, PlantSettings& p) {
   p.solver_iterations = s.integer("solver_iterations", p.solver_iterations);
   if (p.solver_iterations < 1) fail(s.get("solver_iterations"), "key 'plant.solver_iterations': must be >= 1");
@@ -265,8 +306,16 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
   if (s.has("plant")) parse_plant(Section(s.get("plant"), "plant"), sc.plant);
   if (s.has("controller")) {
     Section c(s.get("controller"), "controller");
-    const std::string kind = c.string("kind", "posture_hold");
-    if (kind != "posture_hold") fail(c.get("kind"), "key 'controller.kind': only 'posture_hold' is available in sim/");
+    const std::string kind = c.string("kind", "firmware");
+    if (kind == "posture_hold") {
+      sc.controller = ControllerKind::kPostureHold;
+    } else if (kind == "firmware") {
+      sc.controller = ControllerKind::kFirmware;
+    } else {
+      fail(c.get("kind"), "key 'controller.kind': expected 'firmware' or 'posture_hold', got '" + kind + "'");
+    }
+    if (c.has("modes")) parse_modes(c.get("modes"), sc);
+    sc.ramp_time = c.non_negative("ramp_time", sc.ramp_time);
     if (c.has("target")) sc.target_posture = joint_map(c.get("target"), "controller.target");
     sc.posture_start = c.non_negative("start", sc.posture_start);
     sc.posture_ramp = c.positive("ramp", sc.posture_ramp);
@@ -275,6 +324,7 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
   }
   if (s.has("object")) parse_object(Section(s.get("object"), "object"), sc);
   if (s.has("human")) parse_human(Section(s.get("human"), "human"), sc);
+  if (s.has("pushes")) parse_pushes(s.get("pushes"), sc);
   if (s.has("guard")) {
     Section g(s.get("guard"), "guard");
     sc.guard = g.boolean("enabled", sc.guard);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "fw/app/mode.hpp"
 #include "sim/human/human_partner.hpp"
 #include "sim/objects/carried_object.hpp"
 #include "sim/plant/plant.hpp"
@@ -12,6 +13,22 @@
 namespace cocarry::sim {
 
 enum class GraspType { kNone, kHands, kBody };
+
+/// Who drives the SIL robot: the firmware application (fw/app under fw/exec, over the SIL
+/// board's bus frames) or the SIL board's posture-holding PD (plant tests).
+enum class ControllerKind { kPostureHold, kFirmware };
+
+/// A mode request to the firmware at a scenario time (validated by the firmware itself).
+struct ScheduledMode {
+  double t = 0;  ///< [s]
+  app::ModeCommand mode{};
+};
+
+/// A horizontal (or any) force on the pelvis for a while: a push.
+struct Push {
+  double t = 0, duration = 0.1;            ///< [s]
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< [N] world
+};
 
 struct Scenario {
   std::string name;
@@ -22,7 +39,12 @@ struct Scenario {
   std::map<std::string, double> posture;  ///< initial joint angles [rad] over the default standing posture
   double x = 0, y = 0, yaw = 0;       ///< initial placement [m], [rad]
   PlantSettings plant;
-  // controller (posture hold on the SIL board until the firmware drives the robot)
+  ControllerKind controller = ControllerKind::kFirmware;
+  // firmware controller
+  std::vector<ScheduledMode> modes;  ///< in time order; the first one at t <= 0 is the initial mode
+  double ramp_time = 1.0;            ///< [s] the firmware's start-up ramp to its standing posture
+  std::vector<Push> pushes;
+  // posture-hold controller
   std::map<std::string, double> target_posture;  ///< joint targets reached by a ramp
   double posture_start = 0.5, posture_ramp = 2.0;  ///< [s]
   /// Adds the static torques (gravity + loads the F/T sensors measure) as feedforward to the PD.

@@ -24,3 +24,5 @@ human:
   stiffness: 3000
   damping: 150
   follower_damping: 60
+controller:
+  kind: posture_hold   # a plant test: the SIL board's posture PD, not the firmware

@@ -22,3 +22,5 @@ object:
   size: [0.11, 0.45, 0.3]
   position: [0.1695, 0.0, 1.228]   # back face 0.5 mm in front of the chest, bottom on the forearms
   grasp: {type: body, time: 1.0}   # held still until 1 s (the arms settle), then released
+controller:
+  kind: posture_hold   # a plant test: the SIL board's posture PD, not the firmware

@@ -16,3 +16,5 @@ human:
   handle: human                    # pipe frame (-1.2, 0, 0)
   angular_stiffness: 0
   angular_damping: 0.5
+controller:
+  kind: posture_hold   # a plant test: the SIL board's posture PD, not the firmware

@@ -23,3 +23,5 @@ human:
   forces:
     - {t0: 2.0, t1: 100.0, force: [30.0, 0.0, 0.0], ramp: 1.0}
     - {t0: 6.0, t1: 100.0, force: [0.0, 0.0, -30.0], ramp: 1.0}
+controller:
+  kind: posture_hold   # a plant test: the SIL board's posture PD, not the firmware

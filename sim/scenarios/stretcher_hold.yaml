@@ -19,3 +19,5 @@ object:
   grasp: {type: hands}
 human:
   behaviour: hold
+controller:
+  kind: posture_hold   # a plant test: the SIL board's posture PD, not the firmware

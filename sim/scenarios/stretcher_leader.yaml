@@ -30,3 +30,5 @@ human:
 guard:
   cop_margin: 0.005
   max_foot_slip: 0.02
+controller:
+  kind: posture_hold   # a plant test: the SIL board's posture PD, not the firmware

@@ -22,3 +22,5 @@ human:
   handle: human
   angular_stiffness: 0
   angular_damping: 0.5
+controller:
+  kind: posture_hold   # a plant test: the SIL board's posture PD, not the firmware

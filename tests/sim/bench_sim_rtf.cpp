@@ -14,14 +14,14 @@ using namespace cocarry::sim;
 
 namespace {
 
-const char* kStand = "duration: 10\n";
+const char* kStand = "duration: 10\ncontroller: {kind: posture_hold}\n";
 const char* kBend =
-    "duration: 10\ncontroller:\n  start: 0.5\n  ramp: 3.0\n  target: {R_HIP_P: -0.8, L_HIP_P: -0.8, R_KNEE: 1.2, L_KNEE: 1.2,"
+    "duration: 10\ncontroller:\n  kind: posture_hold\n  start: 0.5\n  ramp: 3.0\n  target: {R_HIP_P: -0.8, L_HIP_P: -0.8, R_KNEE: 1.2, L_KNEE: 1.2,"
     " R_ANKLE_P: -0.55, L_ANKLE_P: -0.55, WAIST_P: 0.4, R_SHOULDER_P: -0.6, L_SHOULDER_P: -0.6}\n";
 const char* kCarry =
     "duration: 10\nrobot:\n  posture: {R_SHOULDER_P: 0.0, L_SHOULDER_P: 0.0, R_SHOULDER_R: 0.0, L_SHOULDER_R: 0.0,"
     " R_ELBOW_P: -1.57, L_ELBOW_P: -1.57}\nobject:\n  kind: box\n  mass: 5.0\n  grasp: {type: hands}\n"
-    "human:\n  behaviour: hold\n";
+    "human:\n  behaviour: hold\ncontroller: {kind: posture_hold}\n";
 
 void run_case(benchmark::State& state, const char* yaml) {
   Scenario sc;

@@ -19,7 +19,7 @@ std::string run_csv(const std::string& yaml) {
 const char* kCarry =
     "duration: 2\n"
     "robot:\n  posture: {R_SHOULDER_P: 0.0, L_SHOULDER_P: 0.0, R_SHOULDER_R: 0.0, L_SHOULDER_R: 0.0, R_ELBOW_P: -1.57, L_ELBOW_P: -1.57}\n"
-    "controller: {target: {WAIST_P: 0.2}, start: 0.2, ramp: 1.0}\n"
+    "controller: {kind: posture_hold, target: {WAIST_P: 0.2}, start: 0.2, ramp: 1.0}\n"
     "object:\n  kind: box\n  grasp: {type: hands}\n"
     "human:\n  behaviour: follower\n  forces: [{t0: 0.5, t1: 1.5, force: [20, 0, 0]}]\n";
 }  // namespace

@@ -104,7 +104,8 @@ TEST(SimForceTorque, WristSensorsSeeTheHeldObjectsWeight) {
   ASSERT_TRUE(parse_scenario("duration: 3\n"
                              "robot:\n  posture: {R_SHOULDER_P: 0.0, L_SHOULDER_P: 0.0, R_SHOULDER_R: 0.0, L_SHOULDER_R: 0.0,"
                              " R_ELBOW_P: -1.57, L_ELBOW_P: -1.57}\n"
-                             "object:\n  kind: box\n  mass: 5.0\n  grasp: {type: hands, hands: [right, left]}\n",
+                             "object:\n  kind: box\n  mass: 5.0\n  grasp: {type: hands, hands: [right, left]}\n"
+                             "controller: {kind: posture_hold}\n",
                              "inline.yaml", sc, err))
       << err;
   auto r = Runner::create(sc, err);

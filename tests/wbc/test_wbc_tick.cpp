@@ -63,15 +63,15 @@ TEST(WbcTick, StabilizerOffEqualsTheBareControllerBitForBit) {
     const auto& b = c.update(ref);
     ASSERT_EQ(b.status, WbcStatus::kOk) << k;
     ASSERT_EQ(out.wbc_status, WbcStatus::kOk) << k;
-    if (k > 0) EXPECT_EQ(out.status, TickStatus::kOk) << k << " zmp " << static_cast<int>(out.zmp_status);
-    moved = std::max(moved, std::abs(out.com_estimated.x() - r.c0.x()));
+    if (k > 0) EXPECT_EQ(out.status, TickStatus::kOk) << k << " zmp " << static_cast<int>(r.est().zmp_status);
+    moved = std::max(moved, std::abs(r.est().com.x() - r.c0.x()));
     differing += std::memcmp(out.q_cmd.data(), b.q_cmd.data(), sizeof(double) * out.q_cmd.size()) != 0;
     differing += std::memcmp(out.qdot_cmd.data(), b.qdot_cmd.data(), sizeof(double) * out.qdot_cmd.size()) != 0;
   }
   EXPECT_EQ(differing, 0);
   // The loop is not trivial: the CoM moved and the estimators saw it.
   EXPECT_GT(moved, 0.015);
-  EXPECT_NEAR(r.tick.output().zmp_measured.x(), r.tick.output().com_estimated.x(), 0.05);
+  EXPECT_NEAR(r.est().zmp.x(), r.est().com.x(), 0.05);
 }
 
 TEST(WbcTick, MeasuredZmpOffsetMovesTheComTargetAsTheLawPredicts) {
@@ -88,7 +88,7 @@ TEST(WbcTick, MeasuredZmpOffsetMovesTheComTargetAsTheLawPredicts) {
   const auto& b = t.step();
   ASSERT_EQ(a.status, TickStatus::kOk);
   ASSERT_EQ(b.status, TickStatus::kOk);
-  EXPECT_NEAR(b.zmp_measured.x() - a.zmp_measured.x(), delta, 1e-9);
+  EXPECT_NEAR(t.est().zmp.x() - r.est().zmp.x(), delta, 1e-9);
   // dz = dz_xi + k_z (z_ref + dz_xi - z_meas): d(dz) = -k_z delta. The offset is a LIPM driven by
   // dz, dcdd = omega^2 (dc - dz), integrated semi-implicitly: d(dc) = omega^2 k_z delta dt^2, and
   // the CoM acceleration reference moves by omega^2 k_z delta.
@@ -138,7 +138,7 @@ void perturbation_decay(bool with_stabilizer) {
   const double omega = std::sqrt(9.81 / r.ref.com_pos.z());
   const double K = r.settings.wbc.com.stiffness;
   ClosedLoopLaw law{omega, r.settings.stabilizer.dcm_gain, K, 2.0 * std::sqrt(K), 0.005, with_stabilizer,
-                    r.tick.output().com_estimated.x()};
+                    r.est().com.x()};
   double worst = 0, e0 = 0, e_end = 0, peak = 0;
   for (int k = 0; k < 400; ++k) {  // 2 s
     const auto& out = r.step();
@@ -171,26 +171,26 @@ TEST(WbcTick, NanSensorReadingsAndReferencesGiveTheirDefinedOutcomes) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
   // Ankle F/T NaN: ZMP estimate held, ZMP term dropped, command still computed by the QP.
-  const Vec3 zmp_before = r.tick.output().zmp_measured;
+  const Vec3 zmp_before = r.est().zmp;
   r.now_us += 5000;
   r.synthesise();
   r.sensors.ankle[0].force.x() = nan;
-  const auto& a = r.tick.update(r.ref, r.sensors, r.manip, WbcState::kDoubleSupport, r.now_us);
+  const auto& a = r.tick.update(r.ref, r.estimate(), r.manip, WbcState::kDoubleSupport);
   EXPECT_EQ(a.status, TickStatus::kSensorFault);
-  EXPECT_EQ(a.zmp_status, Status::kInvalidInput);
+  EXPECT_EQ(r.est().zmp_status, Status::kInvalidInput);
   EXPECT_EQ(a.wbc_status, WbcStatus::kOk);
-  EXPECT_EQ(a.zmp_measured, zmp_before);
+  EXPECT_EQ(r.est().zmp, zmp_before);
   EXPECT_TRUE(a.q_cmd.allFinite());
 
   // IMU NaN: attitude held, the tilt term of the CoM estimate held (no jump).
-  const Vec3 com_est_before = r.tick.output().com_estimated;
+  const Vec3 com_est_before = r.est().com;
   r.now_us += 5000;
   r.synthesise();
   r.sensors.imu.gyro.y() = nan;
-  const auto& b = r.tick.update(r.ref, r.sensors, r.manip, WbcState::kDoubleSupport, r.now_us);
+  const auto& b = r.tick.update(r.ref, r.estimate(), r.manip, WbcState::kDoubleSupport);
   EXPECT_EQ(b.status, TickStatus::kSensorFault);
-  EXPECT_EQ(b.attitude_status, Status::kInvalidInput);
-  EXPECT_LT((b.com_estimated - com_est_before).norm(), 1e-4);
+  EXPECT_EQ(r.est().attitude_status, Status::kInvalidInput);
+  EXPECT_LT((r.est().com - com_est_before).norm(), 1e-4);
   EXPECT_TRUE(b.q_cmd.allFinite());
 
   // Wrist NaN and encoder NaN: flagged; the encoders are not fed back.
@@ -198,11 +198,11 @@ TEST(WbcTick, NanSensorReadingsAndReferencesGiveTheirDefinedOutcomes) {
   r.synthesise();
   r.sensors.wrist[1].torque.z() = nan;
   r.sensors.encoders(3) = nan;
-  const auto& c = r.tick.update(r.ref, r.sensors, r.manip, WbcState::kDoubleSupport, r.now_us);
+  const auto& c = r.tick.update(r.ref, r.estimate(), r.manip, WbcState::kDoubleSupport);
   EXPECT_EQ(c.status, TickStatus::kSensorFault);
-  EXPECT_EQ(c.wrench_status, Status::kInvalidInput);
-  EXPECT_EQ(c.encoder_status, Status::kInvalidInput);
-  EXPECT_TRUE(c.h_ext.allFinite());
+  EXPECT_EQ(r.est().wrench_status, Status::kInvalidInput);
+  EXPECT_EQ(r.est().encoder_status, Status::kInvalidInput);
+  EXPECT_TRUE(r.est().h_ext.allFinite());
 
   // NaN in the WPG reference: the controller's failure policy keeps the last command (damped).
   const auto q_prev = r.tick.output().q_cmd;
@@ -210,7 +210,7 @@ TEST(WbcTick, NanSensorReadingsAndReferencesGiveTheirDefinedOutcomes) {
   r.ref.com_pos.y() = nan;
   r.now_us += 5000;
   r.synthesise();
-  const auto& d = r.tick.update(r.ref, r.sensors, r.manip, WbcState::kDoubleSupport, r.now_us);
+  const auto& d = r.tick.update(r.ref, r.estimate(), r.manip, WbcState::kDoubleSupport);
   EXPECT_EQ(d.status, TickStatus::kControllerFault);
   EXPECT_EQ(d.wbc_status, WbcStatus::kInvalidReference);
   EXPECT_LE((d.q_cmd - q_prev).cwiseAbs().maxCoeff(), v_prev.cwiseAbs().maxCoeff() * 0.005 + 1e-15);
@@ -222,7 +222,7 @@ TEST(WbcTick, NanSensorReadingsAndReferencesGiveTheirDefinedOutcomes) {
   // An FSM state out of range keeps the previous one.
   r.now_us += 5000;
   r.synthesise();
-  EXPECT_EQ(r.tick.update(r.ref, r.sensors, r.manip, static_cast<WbcState>(200), r.now_us).status,
+  EXPECT_EQ(r.tick.update(r.ref, r.estimate(), r.manip, static_cast<WbcState>(200)).status,
             TickStatus::kInvalidInput);
   EXPECT_EQ(r.tick.output().state, WbcState::kDoubleSupport);
 }

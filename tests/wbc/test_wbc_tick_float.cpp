@@ -47,7 +47,7 @@ TEST(WbcTickFloat, FloatTicksAgreeWithDoubleTicks) {
       worst_qdot = std::max(worst_qdot, std::abs(od.qdot_cmd(j) - static_cast<double>(of.qdot_cmd(j))));
     }
     for (int i = 0; i < 3; ++i) {
-      worst_com = std::max(worst_com, std::abs(od.com_estimated(i) - static_cast<double>(of.com_estimated(i))));
+      worst_com = std::max(worst_com, std::abs(d.est().com(i) - static_cast<double>(f.est().com(i))));
     }
   }
   std::printf("float vs double over 400 ticks: max |dq_cmd| %.3e rad, max |dqdot_cmd| %.3e rad/s, "

@@ -65,7 +65,7 @@ double walk(bool stabilizer) {
     const double e = (r.data.com - r.ref.com_pos).head<2>().norm();
     sum2 += e * e;
     worst = std::max(worst, e);
-    worst_h = std::max(worst_h, out.h_ext.norm());
+    worst_h = std::max(worst_h, r.est().h_ext.norm());
     worst_dcm = std::max(worst_dcm, out.dcm_error.norm());
     ++n;
   }

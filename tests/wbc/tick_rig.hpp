@@ -1,6 +1,7 @@
 #pragma once
-// Kinematic loop around the whole-body tick for the firmware robot (JVRC-1): the "plant" is the
-// tick's own integrated model state, and the sensors are synthesised from it — the ankle F/T
+// Kinematic loop around the estimation and whole-body stages for the firmware robot (JVRC-1), in
+// the application's order (estimate from last tick's model state, then stabilizer + QP): the
+// "plant" is the tick's own integrated model state, and the sensors are synthesised from it — the ankle F/T
 // read the QP's contact forces of the previous tick, the IMU reads the model base's angular
 // velocity and gravity, the wrists read nothing, the encoders read the previous command.
 #include <cmath>
@@ -20,9 +21,11 @@ struct TickRig {
   model::RobotData<S> data;  ///< the test's own kinematics (sensor synthesis)
   typename model::RobotModel<S>::ConfigVector q0;
   TickSettings<S> settings;
+  estim::RobotStateSettings<S> est_settings;
+  estim::RobotStateEstimator<S> estimator;
   Tick tick;
   wpg::WpgReference<S> ref;
-  SensorReadings<S> sensors;
+  estim::RobotSensors<S> sensors;
   ManipulationReference<S> manip;
   Vec3 c0 = Vec3::Zero();
   std::uint64_t now_us = 0;
@@ -32,13 +35,16 @@ struct TickRig {
   template <typename Edit>
   Status init(Edit edit) {
     settings = TickSettings<S>{};
+    est_settings = estim::RobotStateSettings<S>{};
     cop_shift.setZero();
     if (!ok(model::build_robot_model(model)) || !ok(robot_default_tick_settings(settings)) ||
-        !ok(robot_standing_configuration(model, data, q0))) {
+        !ok(estim::robot_default_state_settings(est_settings)) || !ok(robot_standing_configuration(model, data, q0))) {
       return Status::kInvalidInput;
     }
     edit(settings);
-    const Status s = tick.configure(model, settings, q0);
+    Status s = tick.configure(model, settings, q0);
+    if (!ok(s)) return s;
+    s = estimator.configure(model, est_settings, Eigen::Quaternion<S>(q0(6), q0(3), q0(4), q0(5)));
     if (!ok(s)) return s;
     model::center_of_mass(model, data, q0);
     c0 = data.com;
@@ -82,7 +88,7 @@ struct TickRig {
     for (int foot = 0; foot < kFeet; ++foot) {
       // Ground wrench at the sole centre (world axes) -> sensor frame at the sensor origin.
       const Vec3 p_sole = data.opf[settings.wbc.foot_frame[foot]];
-      const int fs = settings.ankle_sensor_frame[foot];
+      const int fs = est_settings.ankle_sensor_frame[foot];
       const Mat3 Rs = data.oRf[fs];
       const Vec3 f = w.foot_wrench[foot].template head<3>();
       const Vec3 n = w.foot_wrench[foot].template tail<3>() + cop_shift.cross(f);
@@ -102,11 +108,22 @@ struct TickRig {
     sensors.encoder_stamp_us = now_us;
   }
 
-  /// One 5 ms step of the loop: synthesise the sensors, run the tick.
+  /// The estimation stage on the synthesised sensors (the model state of the last tick).
+  const estim::RobotStateEstimate<S>& estimate() {
+    bool contact[kFeet];
+    tick.contacts(contact);
+    const auto& w = tick.controller().output();
+    return estimator.update(w.q, w.v, w.q_cmd, contact, sensors, now_us);
+  }
+
+  /// The estimate of the last step().
+  const estim::RobotStateEstimate<S>& est() const { return estimator.output(); }
+
+  /// One 5 ms step of the loop: synthesise the sensors, estimate, run the whole-body stage.
   const TickOutput<S>& step(WbcState state = WbcState::kDoubleSupport) {
     now_us += 5000;
     synthesise();
-    return tick.update(ref, sensors, manip, state, now_us);
+    return tick.update(ref, estimate(), manip, state);
   }
 };
 

@@ -170,7 +170,7 @@ struct TickCase {
   }
   WbcStatus tick() {
     const WbcState s = single ? WbcState::kHoldLeftSingleSupport : WbcState::kHoldDoubleSupport;
-    return rig.tick.update(rig.ref, rig.sensors, rig.manip, s, rig.now_us).wbc_status;
+    return rig.tick.update(rig.ref, rig.estimate(), rig.manip, s).wbc_status;
   }
   const qp::Info& qp_info() const { return rig.tick.controller().output().qp_info; }
 };

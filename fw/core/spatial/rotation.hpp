@@ -24,6 +24,21 @@ using Matrix3 = Eigen::Matrix<S, 3, 3>;
 template <typename S>
 using Matrix6 = Eigen::Matrix<S, 6, 6>;
 
+/// Rotation about the world z axis by yaw [rad].
+template <typename S>
+Matrix3<S> rotation_z(S yaw) {
+  const S c = std::cos(yaw), s = std::sin(yaw);
+  Matrix3<S> R;
+  R << c, -s, S(0), s, c, S(0), S(0), S(0), S(1);
+  return R;
+}
+
+/// Yaw [rad] of a rotation matrix (its x axis projected on the ground plane).
+template <typename S>
+S yaw_of(const Matrix3<S>& R) {
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
 /// [a]x such that [a]x b = a x b.
 template <typename S>
 Matrix3<S> skew(const Vector3<S>& a) {

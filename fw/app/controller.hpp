@@ -1,0 +1,162 @@
+#pragma once
+// The controller application: one 5 ms tick wired from board read to board write, each stage a
+// component with its own inputs and outputs (DESIGN "One 5 ms tick"). The cyclic executive
+// (fw/exec) calls run_task() in the order of its frame table:
+//
+//   kBoardRead   board.read() -> SensorFrame -> the estimators' samples (sensor_input.hpp)
+//   kEstimation  estim::RobotStateEstimator: model state of the last tick + samples -> CoM, ZMP,
+//                tilt, h_ext (eq. 7)
+//   kMode        a pending mode request takes effect in double support (mode.hpp)
+//   kWpg         major tick: the WPG's MPC with the mean h_ext of the last major frame
+//   kWholeBody   WPG sample (Sect. 5 interpolation) -> stabilizer + QP (wbc::WholeBodyTick)
+//   kBoardWrite  q_cmd, qdot_cmd, tau_ff (eq. 33) and the servo gains -> board.write()
+//   kTelemetry   one TelemetryRecord into the SPSC ring
+//
+// Life cycle: init() (model, solvers, plan slots: everything that allocates or takes long) is
+// separate from the tick; then kStartup (until a frame with every joint valid), kRamp (joint-space
+// ramp from the measured posture to the controller's standing posture q0, position servo), kActive
+// (from the first major tick after the ramp: WBC from q0, WPG, estimation), kSafeStop (the last
+// command held). After init(): no allocation, no exception, bounded loops.
+#include <cmath>
+#include <cstdint>
+
+#include "boards/hal/board.hpp"
+#include "fw/app/mode.hpp"
+#include "fw/app/sensor_input.hpp"
+#include "fw/app/servo_gains.hpp"
+#include "fw/app/telemetry.hpp"
+#include "fw/app/walking_stage.hpp"
+#include "fw/estim/robot_state_estimator.hpp"
+#include "fw/exec/executive.hpp"
+#include "fw/wbc/whole_body_tick.hpp"
+
+namespace cocarry::app {
+
+template <typename S>
+struct AppSettings {
+  wbc::TickSettings<S> tick{};
+  estim::RobotStateSettings<S> estimation{};
+  wpg::Settings<S> wpg{};        ///< robot, feet and timing; the behaviour sets mode and walking
+  ModeCommand initial_mode{};
+  ModeLimits mode_limits{};
+  S ramp_time = S(2.0);          ///< [s] startup ramp to q0
+  bool torque_feedforward = true;  ///< send the QP's joint torques (eq. 33) as tau_ff
+  Status validate() const {
+    if (!ok(tick.validate()) || !ok(estimation.validate()) || !wpg.validate()) return Status::kInvalidInput;
+    if (!(ramp_time >= S(0)) || !std::isfinite(ramp_time) || ramp_time > S(60)) return Status::kOutOfRange;
+    return mode_limits.check(initial_mode);
+  }
+};
+
+/// The firmware robot's defaults (JVRC-1 tables): tick, estimation, and the WPG with the model's
+/// mass and standing CoM height.
+template <typename S>
+Status robot_default_app_settings(const model::RobotModel<S>& m, model::RobotData<S>& d,
+                                  const typename model::RobotModel<S>::ConfigVector& q0, AppSettings<S>& s) {
+  if (!ok(wbc::robot_default_tick_settings(s.tick)) || !ok(estim::robot_default_state_settings(s.estimation))) {
+    return Status::kInvalidInput;
+  }
+  model::center_of_mass(m, d, q0);
+  s.wpg.mass = m.total_mass;
+  s.wpg.com_height = d.com.z();
+  s.tick.stabilizer.gravity = s.wpg.gravity;
+  return Status::kOk;
+}
+
+template <class Board, typename S = double>
+class Controller {
+  static_assert(hal::is_board_v<Board>, "Controller needs a hal Board");
+
+ public:
+  static constexpr int kNj = model::kNjoints;
+  using ModelT = model::RobotModel<S>;
+  using ConfigVector = typename ModelT::ConfigVector;
+  using JointVector = Eigen::Matrix<S, kNj, 1>;
+
+  /// Builds the model and the standing posture q0, configures every stage. Not real-time.
+  Status init(Board& board, const AppSettings<S>* settings = nullptr);
+
+  Status run_task(exec::TaskId id, const exec::FrameContext& ctx);
+  void enter_safe_stop(exec::SafeStopReason why);
+
+  /// Validated now; takes effect in the first double-support tick (kOutOfRange / kInvalidInput:
+  /// refused, the current mode kept).
+  Status request_mode(const ModeCommand& m) {
+    const Status s = settings_.mode_limits.check(m);
+    if (!ok(s)) {
+      ++rejected_requests_;
+      return s;
+    }
+    pending_ = m;
+    has_pending_ = true;
+    return Status::kOk;
+  }
+
+  Phase phase() const { return phase_; }
+  const ModeCommand& mode() const { return walking_.mode(); }
+  bool mode_pending() const { return has_pending_; }
+  std::uint32_t rejected_requests() const { return rejected_requests_; }
+  exec::SafeStopReason safe_stop_reason() const { return stop_reason_; }
+  TelemetryRing& telemetry() { return ring_; }
+  std::uint32_t telemetry_dropped() const { return telemetry_dropped_; }
+  const TelemetryRecord& last_record() const { return record_; }
+  /// The standing posture the ramp goes to: joint j in model order [rad].
+  S standing_posture(int j) const { return q0_(7 + j); }
+  const ModelT& model() const { return model_; }
+  const AppSettings<S>& settings() const { return settings_; }
+  const estim::RobotStateEstimate<S>& estimate() const { return estimator_.output(); }
+  const wbc::TickOutput<S>& tick_output() const { return tick_.output(); }
+  const wpg::WpgReference<S>& reference() const { return ref_; }
+  const WalkingStage<S>& walking() const { return walking_; }
+  WalkingStage<S>& walking() { return walking_; }
+  const hal::SensorFrame& frame() const { return frame_; }
+  const hal::CommandFrame& command() const { return cmd_; }
+
+ private:
+  Status read(const exec::FrameContext& ctx);
+  Status estimate();
+  Status step_mode();
+  Status plan(const exec::FrameContext& ctx);
+  Status whole_body(const exec::FrameContext& ctx);
+  Status write();
+  Status publish(const exec::FrameContext& ctx);
+  Status activate(const exec::FrameContext& ctx);
+  wbc::WbcState fsm_state() const {
+    return walking_.mode().hold ? wbc::WbcState::kHoldDoubleSupport : wbc::WbcState::kDoubleSupport;
+  }
+  static std::int64_t to_wpg_us(core::Nanoseconds t) { return t.count() / 1000; }
+
+  Board* board_ = nullptr;
+  AppSettings<S> settings_{};
+  ModelT model_{};
+  model::RobotData<S> data_{};
+  ConfigVector q0_ = ConfigVector::Zero();
+  estim::RobotStateEstimator<S> estimator_{};
+  wbc::WholeBodyTick<S> tick_{};
+  WalkingStage<S> walking_{};
+  wbc::ManipulationReference<S> manip_{};
+
+  Phase phase_ = Phase::kStartup;
+  exec::SafeStopReason stop_reason_ = exec::SafeStopReason::kNone;
+  hal::SensorFrame frame_{};
+  hal::CommandFrame cmd_{};
+  Status read_status_ = Status::kNotReady;
+  InputFaults faults_{};
+  estim::RobotSensors<S> sensors_{};
+  wpg::WpgReference<S> ref_{};
+  wpg::WpgStatus plan_status_ = wpg::WpgStatus::kNotReady;
+  JointVector q_start_ = JointVector::Zero();  ///< measured posture the ramp starts from
+  JointVector q_cmd_ = JointVector::Zero(), qdot_cmd_ = JointVector::Zero(), tau_ff_ = JointVector::Zero();
+  bool command_ready_ = false;
+  core::Nanoseconds ramp_start_{};
+  ModeCommand pending_{};
+  bool has_pending_ = false;
+  std::uint32_t rejected_requests_ = 0;
+  TelemetryRing ring_{};
+  TelemetryRecord record_{};
+  std::uint32_t telemetry_dropped_ = 0;
+};
+
+}  // namespace cocarry::app
+
+#include "fw/app/controller_impl.hpp"

@@ -1,0 +1,220 @@
+#pragma once
+// Controller<Board, S> member definitions (see controller.hpp).
+#include <algorithm>
+
+#include "fw/core/spatial/rotation.hpp"
+
+namespace cocarry::app {
+
+template <class Board, typename S>
+Status Controller<Board, S>::init(Board& board, const AppSettings<S>* settings) {
+  board_ = &board;
+  phase_ = Phase::kStartup;
+  stop_reason_ = exec::SafeStopReason::kNone;
+  command_ready_ = false;
+  has_pending_ = false;
+  if (board.model_joint_count() != kNj) return Status::kInvalidInput;
+  if (!ok(model::build_robot_model(model_))) return Status::kInvalidInput;
+  if (!ok(wbc::robot_standing_configuration(model_, data_, q0_))) return Status::kInvalidInput;
+  if (settings != nullptr) {
+    settings_ = *settings;
+  } else if (!ok(robot_default_app_settings(model_, data_, q0_, settings_))) {
+    return Status::kInvalidInput;
+  }
+  const Status v = settings_.validate();
+  if (!ok(v)) return v;
+  if (!ok(tick_.configure(model_, settings_.tick, q0_))) return Status::kInvalidInput;
+  const Eigen::Quaternion<S> base0(q0_(6), q0_(3), q0_(4), q0_(5));
+  if (!ok(estimator_.configure(model_, settings_.estimation, base0))) return Status::kInvalidInput;
+  // Grasp targets (used only by the manipulation subtasks): where the hands are in q0.
+  model::forward_kinematics(model_, data_, q0_);
+  model::update_frame_placements(model_, data_);
+  for (int i = 0; i < settings_.tick.wbc.n_grasp && i < wbc::kMaxGraspPoints; ++i) {
+    manip_.grasp[i].R = data_.oRf[settings_.tick.wbc.grasp_frame[i]];
+    manip_.grasp[i].p = data_.opf[settings_.tick.wbc.grasp_frame[i]];
+  }
+  manip_.object = manip_.grasp[0];
+  ref_ = wpg::WpgReference<S>{};
+  return Status::kOk;
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::run_task(exec::TaskId id, const exec::FrameContext& ctx) {
+  if (board_ == nullptr) return Status::kNotReady;
+  switch (id) {
+    case exec::TaskId::kBoardRead: return read(ctx);
+    case exec::TaskId::kEstimation: return estimate();
+    case exec::TaskId::kMode: return step_mode();
+    case exec::TaskId::kWpg: return plan(ctx);
+    case exec::TaskId::kWholeBody: return whole_body(ctx);
+    case exec::TaskId::kBoardWrite: return write();
+    case exec::TaskId::kTelemetry: return publish(ctx);
+    case exec::TaskId::kCount: break;
+  }
+  return Status::kInvalidInput;
+}
+
+template <class Board, typename S>
+void Controller<Board, S>::enter_safe_stop(exec::SafeStopReason why) {
+  if (phase_ == Phase::kSafeStop) return;
+  stop_reason_ = why;
+  phase_ = Phase::kSafeStop;
+  // The last command stays (position hold); its velocity is zeroed so the servos brake.
+  qdot_cmd_.setZero();
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::read(const exec::FrameContext& ctx) {
+  read_status_ = board_->read(frame_);
+  faults_ = to_robot_sensors(frame_, sensors_);
+  if (phase_ == Phase::kStartup && faults_.joints == 0 && frame_.n_joints == kNj) {
+    for (int j = 0; j < kNj; ++j) q_start_(j) = static_cast<S>(frame_.joints[j].q);
+    ramp_start_ = ctx.frame_start;
+    q_cmd_ = q_start_;
+    qdot_cmd_.setZero();
+    tau_ff_.setZero();
+    command_ready_ = true;
+    phase_ = Phase::kRamp;
+  }
+  return read_status_;
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::estimate() {
+  if (phase_ != Phase::kActive) return Status::kOk;
+  bool contact[estim::kFeet];
+  tick_.contacts(contact);
+  const auto& w = tick_.controller().output();
+  const estim::RobotStateEstimate<S>& e =
+      estimator_.update(w.q, w.v, w.q_cmd, contact, sensors_, to_us(frame_.cycle.stamp));
+  walking_.add_wrench(e.h_ext);
+  return Status::kOk;
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::step_mode() {
+  if (phase_ != Phase::kActive || !has_pending_) return Status::kOk;
+  if (ref_.phase != wpg::SupportPhase::kDoubleSupport) return Status::kOk;  // wait for double support
+  has_pending_ = false;
+  return wpg::to_status(walking_.apply(pending_));
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::activate(const exec::FrameContext& ctx) {
+  model::forward_kinematics(model_, data_, q0_);
+  model::update_frame_placements(model_, data_);
+  wpg::FootPose<S> feet[2];
+  for (int i = 0; i < 2; ++i) {
+    const int f = settings_.tick.wbc.foot_frame[i];
+    feet[i].x = data_.opf[f].x();
+    feet[i].y = data_.opf[f].y();
+    feet[i].yaw = core::yaw_of<S>(data_.oRf[f]);
+  }
+  plan_status_ = walking_.init(settings_.wpg, feet[0], feet[1], to_wpg_us(ctx.frame_start), settings_.initial_mode);
+  if (plan_status_ != wpg::WpgStatus::kOk) return wpg::to_status(plan_status_);
+  phase_ = Phase::kActive;
+  return Status::kOk;
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::plan(const exec::FrameContext& ctx) {
+  if (phase_ == Phase::kRamp && ctx.major_tick) {
+    const S elapsed = (ctx.frame_start - ramp_start_).template seconds<S>();
+    if (elapsed >= settings_.ramp_time) return activate(ctx);  // init() plans once
+    return Status::kOk;
+  }
+  if (phase_ != Phase::kActive) return Status::kOk;
+  plan_status_ = walking_.plan(to_wpg_us(ctx.frame_start));
+  return wpg::to_status(plan_status_);
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::whole_body(const exec::FrameContext& ctx) {
+  if (phase_ == Phase::kRamp) {
+    // Smooth joint-space ramp (zero velocity at both ends), then hold q0 until activation.
+    const S t = (ctx.frame_start - ramp_start_).template seconds<S>();
+    const S s = settings_.ramp_time > S(0) ? std::clamp(t / settings_.ramp_time, S(0), S(1)) : S(1);
+    const S a = s * s * (S(3) - S(2) * s);
+    const S a_dot = settings_.ramp_time > S(0) && s < S(1) ? S(6) * s * (S(1) - s) / settings_.ramp_time : S(0);
+    const JointVector dq = q0_.template tail<kNj>() - q_start_;
+    q_cmd_ = q_start_ + a * dq;
+    qdot_cmd_ = a_dot * dq;
+    tau_ff_.setZero();
+    return Status::kOk;
+  }
+  if (phase_ != Phase::kActive) return Status::kOk;
+  walking_.sample(to_wpg_us(ctx.frame_start), ref_);
+  const wbc::TickOutput<S>& out = tick_.update(ref_, estimator_.output(), manip_, fsm_state());
+  q_cmd_ = out.q_cmd;
+  qdot_cmd_ = out.qdot_cmd;
+  tau_ff_ = settings_.torque_feedforward ? out.tau : JointVector::Zero();
+  return out.status == wbc::TickStatus::kControllerFault || out.status == wbc::TickStatus::kNotConfigured
+             ? Status::kNumericalFailure
+             : Status::kOk;
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::write() {
+  if (!command_ready_) return Status::kNotReady;  // no valid state read yet: the servos stay as they are
+  cmd_.stamp = frame_.cycle.stamp;
+  cmd_.n_joints = static_cast<std::uint16_t>(kNj);
+  cmd_.power_on = true;
+  cmd_.clear_alarms = false;
+  for (int j = 0; j < kNj; ++j) {
+    const ServoGain g = servo_gain(model::robot::kTables, j);
+    hal::JointCommand& c = cmd_.joints[j];
+    c.q_ref = static_cast<double>(q_cmd_(j));
+    c.qdot_ref = static_cast<double>(qdot_cmd_(j));
+    c.tau_ff = static_cast<double>(tau_ff_(j));
+    c.kp = g.kp;
+    c.kd = g.kd;
+    c.mode = hal::ControlMode::kPosition;
+    c.servo_on = true;
+  }
+  return board_->write(cmd_);
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::publish(const exec::FrameContext& ctx) {
+  TelemetryRecord& r = record_;
+  r.tick = ctx.tick;
+  r.stamp_ns = ctx.frame_start.count();
+  r.phase = phase_;
+  r.behaviour = static_cast<std::uint8_t>(walking_.mode().behaviour);
+  r.hold = walking_.mode().hold;
+  r.read_status = static_cast<std::uint8_t>(read_status_);
+  r.input_faults = static_cast<std::uint16_t>(faults_.joints + faults_.ft + faults_.imu);
+  if (phase_ == Phase::kActive || phase_ == Phase::kSafeStop) {
+    const estim::RobotStateEstimate<S>& e = estimator_.output();
+    const wbc::TickOutput<S>& o = tick_.output();
+    r.support = static_cast<std::uint8_t>(ref_.phase);
+    r.wbc_state = static_cast<std::uint8_t>(o.state);
+    r.tick_status = static_cast<std::uint8_t>(o.status);
+    r.plan_status = static_cast<std::uint8_t>(plan_status_);
+    r.plan_sequence = ref_.plan_sequence;
+    r.qp_iterations = static_cast<std::uint16_t>(tick_.controller().output().qp_info.iterations);
+    for (int i = 0; i < 3; ++i) {
+      r.com_ref[i] = static_cast<double>(ref_.com_pos(i));
+      r.com_target[i] = static_cast<double>(o.com_target(i));
+      r.com_est[i] = static_cast<double>(e.com(i));
+    }
+    for (int i = 0; i < 2; ++i) {
+      r.zmp_ref[i] = static_cast<double>(ref_.zmp(i));
+      r.zmp_meas[i] = static_cast<double>(e.zmp(i));
+      r.dcm_error[i] = static_cast<double>(o.dcm_error(i));
+    }
+    for (int i = 0; i < 6; ++i) r.h_ext[i] = static_cast<double>(e.h_ext(i));
+    const wpg::FootPose<S>* feet[2] = {&ref_.left_foot, &ref_.right_foot};
+    double* dst[2] = {r.left_foot, r.right_foot};
+    for (int f = 0; f < 2; ++f) {
+      dst[f][0] = static_cast<double>(feet[f]->x);
+      dst[f][1] = static_cast<double>(feet[f]->y);
+      dst[f][2] = static_cast<double>(feet[f]->yaw);
+    }
+    r.encoder_error = static_cast<double>(e.encoder_error);
+  }
+  if (!ok(ring_.push(r))) ++telemetry_dropped_;
+  return Status::kOk;
+}
+
+}  // namespace cocarry::app

@@ -1,0 +1,58 @@
+#pragma once
+// One telemetry record per 5 ms tick, copied into an SPSC ring by the telemetry task; a
+// non-real-time consumer (the DDS bridge, the SIL runner's log) drains it. Plain data, fixed
+// size, world frame of the firmware (its odometry frame: origin between the feet at start-up).
+#include <cstdint>
+
+#include "fw/core/spsc_ring.hpp"
+
+namespace cocarry::app {
+
+/// Where the controller is in its life cycle.
+enum class Phase : std::uint8_t {
+  kStartup = 0,  ///< waiting for a frame with every joint valid (no command sent)
+  kRamp,         ///< joint-space ramp from the measured posture to the controller's standing posture
+  kActive,       ///< WPG + whole-body control
+  kSafeStop,     ///< the last command is held (position servo), nothing is planned
+};
+
+constexpr const char* to_string(Phase p) {
+  switch (p) {
+    case Phase::kStartup: return "startup";
+    case Phase::kRamp: return "ramp";
+    case Phase::kActive: return "active";
+    case Phase::kSafeStop: return "safe_stop";
+  }
+  return "?";
+}
+
+struct TelemetryRecord {
+  std::uint64_t tick = 0;
+  std::int64_t stamp_ns = 0;        ///< [ns] frame start (executive time)
+  Phase phase = Phase::kStartup;
+  std::uint8_t behaviour = 0;       ///< app::Behaviour
+  bool hold = false;
+  std::uint8_t support = 0;         ///< wpg::SupportPhase of the reference
+  std::uint8_t wbc_state = 0;       ///< wbc::WbcState solved
+  std::uint8_t tick_status = 0;     ///< wbc::TickStatus
+  std::uint8_t plan_status = 0;     ///< wpg::WpgStatus of the latest plan()
+  std::uint8_t read_status = 0;     ///< cocarry::Status of board.read()
+  std::uint16_t input_faults = 0;   ///< samples the board did not validate this frame
+  std::uint16_t qp_iterations = 0;
+  std::uint32_t plan_sequence = 0;
+  double com_ref[3] = {0, 0, 0};     ///< [m] WPG reference
+  double com_target[3] = {0, 0, 0};  ///< [m] after the stabilizer
+  double com_est[3] = {0, 0, 0};     ///< [m] estimated (tilt-corrected model CoM)
+  double zmp_ref[2] = {0, 0};        ///< [m] WPG
+  double zmp_meas[2] = {0, 0};       ///< [m] ankle F/T
+  double dcm_error[2] = {0, 0};      ///< [m]
+  double h_ext[6] = {0, 0, 0, 0, 0, 0};  ///< [N; N m] at the CoM (the WPG's input)
+  double left_foot[3] = {0, 0, 0};   ///< [m, m, rad] planned sole pose
+  double right_foot[3] = {0, 0, 0};
+  double encoder_error = 0;          ///< [rad] max |encoder - command|
+};
+
+inline constexpr std::uint32_t kTelemetryCapacity = 256;  ///< 1.28 s of ticks
+using TelemetryRing = core::SpscRing<TelemetryRecord, kTelemetryCapacity>;
+
+}  // namespace cocarry::app

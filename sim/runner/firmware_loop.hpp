@@ -1,0 +1,90 @@
+#pragma once
+// The firmware in the SIL loop: the controller application (fw/app) over the SIL board, scheduled
+// by the cyclic executive (fw/exec) in lockstep with the Bullet plant: each step is
+// SilBoard::wait_next_frame() (the plant advances 5 ms), then one minor frame of the frame table,
+// whose board-read and board-write tasks use the same bus frames as on the robot. The firmware
+// learns the robot's state only from those frames.
+//
+// Task times are measured on the simulating thread's CPU clock: a descheduled VM does not count
+// as a task's cost, and the watchdog sees the plant's own step time as the gap between frames.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "boards/sil/sil_board.hpp"
+#include "fw/app/controller.hpp"
+#include "fw/exec/lockstep_driver.hpp"
+
+namespace cocarry::sim {
+
+/// CLOCK_THREAD_CPUTIME_ID: CPU time of the calling thread.
+struct ThreadCpuClock {
+  core::Nanoseconds now() const;
+};
+
+/// Counts heap allocations of the whole process (an interposer the host tool links, e.g.
+/// fw/core/testing/alloc_guard); nullptr: not counted (reported as -1).
+using AllocationProbe = std::uint64_t (*)();
+void set_allocation_probe(AllocationProbe probe);
+AllocationProbe allocation_probe();
+
+/// A mode request at a scenario time.
+struct ModeEvent {
+  double t = 0;  ///< [s] simulated time
+  app::ModeCommand mode{};
+};
+
+class FirmwareLoop {
+ public:
+  using App = app::Controller<sil::SilBoard>;
+  /// The application as the executive sees it, keeping each task's last duration for the
+  /// per-tick timing log (the executive's perf counters keep the statistics).
+  struct TimedApp {
+    App* app = nullptr;
+    std::int64_t last_ns[exec::kTaskCount] = {};
+    std::uint64_t allocations = 0;  ///< inside the tasks since start (the plant's steps excluded)
+    Status run_task(exec::TaskId id, const exec::FrameContext& ctx) {
+      const AllocationProbe probe = allocation_probe();
+      const std::uint64_t a0 = probe ? probe() : 0;
+      const core::Nanoseconds t0 = ThreadCpuClock{}.now();
+      const Status s = app->run_task(id, ctx);
+      last_ns[exec::index_of(id)] = (ThreadCpuClock{}.now() - t0).count();
+      if (probe) allocations += probe() - a0;
+      return s;
+    }
+    void enter_safe_stop(exec::SafeStopReason why) { app->enter_safe_stop(why); }
+  };
+  using Exec = exec::Executive<ThreadCpuClock>;
+
+  /// Initialises the application (model, solvers, plan slots) and the executive. Not real-time:
+  /// allocates the application once. nullptr with a message on failure.
+  static std::unique_ptr<FirmwareLoop> create(sil::SilBoard& board, const app::ModeCommand& initial, double ramp_time,
+                                              std::vector<ModeEvent> events, std::string& error);
+
+  /// One minor frame at simulated time t (the board's wait steps the plant first).
+  exec::FrameOutcome step(double t);
+
+  App& app() { return *app_; }
+  const App& app() const { return *app_; }
+  const Exec& executive() const { return exec_; }
+  /// Last duration of each task in the last frame [ns] (0 when it did not run).
+  std::int64_t last_task_ns(exec::TaskId id) const { return timed_.last_ns[exec::index_of(id)]; }
+  std::uint32_t rejected_mode_events() const { return rejected_events_; }
+  /// Heap allocations inside the executive's tasks since create(); -1 without a probe.
+  long long allocations() const { return allocation_probe() ? static_cast<long long>(timed_.allocations) : -1; }
+
+ private:
+  FirmwareLoop(sil::SilBoard& board) : board_(board), driver_(board, exec_, clock_) {}
+  sil::SilBoard& board_;
+  std::unique_ptr<App> app_;
+  ThreadCpuClock clock_{};
+  Exec exec_{};
+  exec::LockstepDriver<sil::SilBoard, ThreadCpuClock> driver_;
+  std::vector<ModeEvent> events_;
+  std::size_t next_event_ = 0;
+  std::uint32_t rejected_events_ = 0;
+  TimedApp timed_{};
+};
+
+}  // namespace cocarry::sim
