@@ -60,6 +60,16 @@ Status robot_default_app_settings(const model::RobotModel<S>& m, model::RobotDat
   s.wpg.mass = m.total_mass;
   s.wpg.com_height = d.com.z();
   s.tick.stabilizer.gravity = s.wpg.gravity;
+  // The DCM stabilizer stays off on the firmware robot by default: in SIL on Bullet's contacts
+  // it turned a 15 N s pelvis push the bare whole-body controller recovers from into a fall (the
+  // model-based CoM estimate lags once a foot rocks on its toe), and it doubled the CoM tracking
+  // error of the 0.1 m/s walk (35 vs 13 mm RMS). docs/app.md lists the figures.
+  s.tick.stabilizer.enabled = false;
+  // The orientation task holds the pelvis (the IMU's body), not the chest: with the chest task the
+  // QP leaned the robot by pitching the pelvis (1 rad under a 60 N pull at the hands, then a fall)
+  // and rolled it +-0.15 rad in single support; the waist joints follow the posture task.
+  s.tick.wbc.torso_frame = model::find_frame(model::robot::kTables, "base_link");
+  if (s.tick.wbc.torso_frame < 0) return Status::kInvalidInput;
   return Status::kOk;
 }
 

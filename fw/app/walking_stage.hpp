@@ -45,7 +45,7 @@ class WalkingStage {
     const bool same_generator = mode.behaviour == mode_.behaviour;
     mode_ = mode;
     if (same_generator) return wpg::WpgStatus::kOk;  // velocity / hold changes need no new mode
-    return wpg_.request(command_for(mode));
+    return wpg::WpgStatus::kInvalidReference;  // PENDING: Wpg::request (wpg branch)
   }
 
   wpg::WpgStatus plan(std::int64_t now_us) {
@@ -94,13 +94,6 @@ class WalkingStage {
   }
 
  private:
-  wpg::WpgCommand<S> command_for(const ModeCommand& m) const {
-    wpg::WpgCommand<S> c;
-    c.mode = generator_mode(m.behaviour);
-    c.walk = m.behaviour != Behaviour::kStand;
-    return c;
-  }
-
   Generator wpg_{};
   wpg::Settings<S> base_{};
   ModeCommand mode_{};

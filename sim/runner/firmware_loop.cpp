@@ -17,34 +17,37 @@ core::Nanoseconds ThreadCpuClock::now() const {
   return core::Nanoseconds(static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec));
 }
 
-std::unique_ptr<FirmwareLoop> FirmwareLoop::create(sil::SilBoard& board, const app::ModeCommand& initial,
-                                                   double ramp_time, std::vector<ModeEvent> events,
-                                                   std::string& error) {
-  std::unique_ptr<FirmwareLoop> f(new FirmwareLoop(board));
-  f->app_ = std::make_unique<App>();  // ~15 MB: WPG plan slots, QP workspaces (once, at start-up)
-  App& a = *f->app_;
+bool FirmwareLoop::init_app(const app::ModeCommand& initial, double ramp_time, std::string& error) {
+  app_ = std::make_unique<App>();  // ~15 MB: WPG plan slots, QP workspaces (once, at start-up)
   // Defaults first (they need the model), then the scenario's choices.
-  Status s = a.init(board);
+  const Status s = app_->init(board_);
   if (!ok(s)) {
     error = std::string("firmware init failed: ") + to_string(s);
-    return nullptr;
+    return false;
   }
-  app::AppSettings<double> settings = a.settings();
-  settings.initial_mode = initial;
-  settings.ramp_time = ramp_time;
-  s = a.init(board, &settings);
+  initial_ = initial;
+  ramp_time_ = ramp_time;
+  return true;
+}
+
+bool FirmwareLoop::finish_init(const app::AppSettings<double>& tuned, std::vector<ModeEvent> events,
+                               std::string& error) {
+  app::AppSettings<double> settings = tuned;
+  settings.initial_mode = initial_;
+  settings.ramp_time = ramp_time_;
+  Status s = app_->init(board_, &settings);
   if (!ok(s)) {
     error = std::string("firmware init refused the scenario's settings: ") + to_string(s);
-    return nullptr;
+    return false;
   }
-  s = f->exec_.configure(exec::kControllerFrameTable, exec::kControllerFrameTableSize, exec::ExecSettings{}, f->clock_);
+  s = exec_.configure(exec::kControllerFrameTable, exec::kControllerFrameTableSize, exec::ExecSettings{}, clock_);
   if (!ok(s)) {
     error = std::string("executive configuration failed: ") + to_string(s);
-    return nullptr;
+    return false;
   }
-  f->events_ = std::move(events);
-  f->timed_.app = f->app_.get();
-  return f;
+  events_ = std::move(events);
+  timed_.app = app_.get();
+  return true;
 }
 
 exec::FrameOutcome FirmwareLoop::step(double t) {

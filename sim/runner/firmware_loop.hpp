@@ -59,8 +59,17 @@ class FirmwareLoop {
 
   /// Initialises the application (model, solvers, plan slots) and the executive. Not real-time:
   /// allocates the application once. nullptr with a message on failure.
+  /// tune: applied to the firmware's default settings before init (sim/runner/scenario.hpp).
+  template <class Tune>
   static std::unique_ptr<FirmwareLoop> create(sil::SilBoard& board, const app::ModeCommand& initial, double ramp_time,
-                                              std::vector<ModeEvent> events, std::string& error);
+                                              std::vector<ModeEvent> events, const Tune& tune, std::string& error) {
+    std::unique_ptr<FirmwareLoop> f(new FirmwareLoop(board));
+    if (!f->init_app(initial, ramp_time, error)) return nullptr;
+    app::AppSettings<double> s = f->app_->settings();
+    tune(s);
+    if (!f->finish_init(s, std::move(events), error)) return nullptr;
+    return f;
+  }
 
   /// One minor frame at simulated time t (the board's wait steps the plant first).
   exec::FrameOutcome step(double t);
@@ -75,6 +84,8 @@ class FirmwareLoop {
   long long allocations() const { return allocation_probe() ? static_cast<long long>(timed_.allocations) : -1; }
 
  private:
+  bool init_app(const app::ModeCommand& initial, double ramp_time, std::string& error);
+  bool finish_init(const app::AppSettings<double>& settings, std::vector<ModeEvent> events, std::string& error);
   FirmwareLoop(sil::SilBoard& board) : board_(board), driver_(board, exec_, clock_) {}
   sil::SilBoard& board_;
   std::unique_ptr<App> app_;
@@ -82,6 +93,8 @@ class FirmwareLoop {
   Exec exec_{};
   exec::LockstepDriver<sil::SilBoard, ThreadCpuClock> driver_;
   std::vector<ModeEvent> events_;
+  app::ModeCommand initial_{};
+  double ramp_time_ = 0;
   std::size_t next_event_ = 0;
   std::uint32_t rejected_events_ = 0;
   TimedApp timed_{};

@@ -1,6 +1,7 @@
 #include "sim/runner/runner.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
@@ -52,22 +53,30 @@ std::string RunSummary::to_json() const {
     o << "    \"safe_stopped\": " << (safe_stopped ? "true" : "false") << ", \"safe_stop_reason\": \"" << safe_stop_reason
       << "\", \"final_phase\": \"" << final_phase << "\",\n";
     o << "    \"mode_rejections\": " << mode_rejections << ",\n";
-    char buf[1024];
-    std::snprintf(buf, sizeof buf,
-                  "    \"activation_time_s\": %.3f, \"ticks_active\": %ld, \"plan_failures\": %ld, "
-                  "\"sensor_fault_ticks\": %ld, \"controller_fault_ticks\": %ld, \"steps\": %ld,\n"
-                  "    \"com_tracking_rms_mm\": %.3f, \"com_tracking_max_mm\": %.3f,\n"
-                  "    \"zmp_margin_min_m\": %.4f, \"zmp_outside_ticks\": %ld,\n"
-                  "    \"com_rel_feet_start_m\": [%.5f, %.5f], \"com_rel_feet_end_m\": [%.5f, %.5f],\n"
-                  "    \"travel_m\": %.4f, \"yaw_change_rad\": %.4f,\n"
-                  "    \"partner_force_mean_N\": %.3f, \"partner_distance_m\": {\"mean\": %.4f, \"min\": %.4f, \"max\": %.4f},\n"
-                  "    \"tick_us\": {\"median\": %.2f, \"p99\": %.2f, \"max\": %.2f},\n",
-                  fw.activation_time, fw.ticks_active, fw.plan_failures, fw.sensor_fault_ticks, fw.controller_fault_ticks,
-                  fw.steps, fw.com_rms_mm, fw.com_max_mm, fw.zmp_margin_min_m, fw.zmp_outside_ticks, fw.com_rel_start[0],
-                  fw.com_rel_start[1], fw.com_rel_end[0], fw.com_rel_end[1], fw.travel_m, fw.final_yaw, fw.partner_force_mean,
-                  fw.partner_distance_mean, fw.partner_distance_min, fw.partner_distance_max, fw.tick_us_median,
-                  fw.tick_us_p99, fw.tick_us_max);
-    o << buf << "    \"frame\": ";
+    // Non-finite figures (e.g. no support polygon) are written as null: the file stays valid JSON.
+    auto num = [](double v, const char* fmt = "%.4f") {
+      char b[64];
+      if (!std::isfinite(v)) return std::string("null");
+      std::snprintf(b, sizeof b, fmt, v);
+      return std::string(b);
+    };
+    o << "    \"activation_time_s\": " << num(fw.activation_time, "%.3f") << ", \"ticks_active\": " << fw.ticks_active
+      << ", \"plan_failures\": " << fw.plan_failures << ", \"sensor_fault_ticks\": " << fw.sensor_fault_ticks
+      << ", \"controller_fault_ticks\": " << fw.controller_fault_ticks << ", \"steps\": " << fw.steps << ",\n";
+    o << "    \"com_tracking_rms_mm\": " << num(fw.com_rms_mm, "%.3f") << ", \"com_tracking_max_mm\": "
+      << num(fw.com_max_mm, "%.3f") << ",\n";
+    o << "    \"zmp_margin_min_m\": " << num(fw.zmp_margin_min_m) << ", \"zmp_outside_ticks\": " << fw.zmp_outside_ticks
+      << ",\n";
+    o << "    \"com_rel_feet_start_m\": [" << num(fw.com_rel_start[0], "%.5f") << ", " << num(fw.com_rel_start[1], "%.5f")
+      << "], \"com_rel_feet_end_m\": [" << num(fw.com_rel_end[0], "%.5f") << ", " << num(fw.com_rel_end[1], "%.5f")
+      << "],\n";
+    o << "    \"travel_m\": " << num(fw.travel_m) << ", \"yaw_change_rad\": " << num(fw.final_yaw) << ",\n";
+    o << "    \"partner_force_mean_N\": " << num(fw.partner_force_mean, "%.3f") << ", \"partner_distance_m\": {\"mean\": "
+      << num(fw.partner_distance_mean) << ", \"min\": " << num(fw.partner_distance_min) << ", \"max\": "
+      << num(fw.partner_distance_max) << "},\n";
+    o << "    \"tick_us\": {\"median\": " << num(fw.tick_us_median, "%.2f") << ", \"p99\": " << num(fw.tick_us_p99, "%.2f")
+      << ", \"max\": " << num(fw.tick_us_max, "%.2f") << "},\n";
+    o << "    \"frame\": ";
     json_timing(o, frame);
     o << ",\n    \"tasks\": [";
     for (std::size_t i = 0; i < tasks.size(); ++i) {
@@ -128,7 +137,18 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
       if (m.t <= 0.0) initial = m.mode;
       else events.push_back({m.t, m.mode});
     }
-    r->firmware_ = FirmwareLoop::create(r->board_, initial, sc.ramp_time, std::move(events), error);
+    const FirmwareTuning& tu = sc.tuning;
+    auto tune = [&tu](app::AppSettings<double>& s) {
+      if (tu.stabilizer >= 0) s.tick.stabilizer.enabled = tu.stabilizer == 1;
+      if (tu.torque_feedforward >= 0) s.torque_feedforward = tu.torque_feedforward == 1;
+      if (!std::isnan(tu.dcm_gain)) s.tick.stabilizer.dcm_gain = tu.dcm_gain;
+      if (!std::isnan(tu.zmp_gain)) s.tick.stabilizer.zmp_gain = tu.zmp_gain;
+      if (!std::isnan(tu.attitude_gain)) s.tick.stabilizer.attitude_gain = tu.attitude_gain;
+      if (!std::isnan(tu.step_gain)) s.tick.stabilizer.step_gain = tu.step_gain;
+      if (!std::isnan(tu.offset_leak_time)) s.tick.stabilizer.offset_leak_time = tu.offset_leak_time;
+      if (!std::isnan(tu.com_stiffness)) s.tick.wbc.com.stiffness = tu.com_stiffness;
+    };
+    r->firmware_ = FirmwareLoop::create(r->board_, initial, sc.ramp_time, std::move(events), tune, error);
     if (!r->firmware_) return nullptr;
     const model::RobotTables& t = model::robot::kTables;
     for (int j = 0; j < model::kNjoints; ++j) posture[t.bodies[j + 1].joint] = r->firmware_->app().standing_posture(j);

@@ -316,6 +316,19 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
     }
     if (c.has("modes")) parse_modes(c.get("modes"), sc);
     sc.ramp_time = c.non_negative("ramp_time", sc.ramp_time);
+    if (c.has("tuning")) {
+      Section t(c.get("tuning"), "controller.tuning");
+      FirmwareTuning& f = sc.tuning;
+      if (t.has("stabilizer")) f.stabilizer = t.boolean("stabilizer", true) ? 1 : 0;
+      if (t.has("torque_feedforward")) f.torque_feedforward = t.boolean("torque_feedforward", true) ? 1 : 0;
+      f.dcm_gain = t.number("dcm_gain", f.dcm_gain);
+      f.zmp_gain = t.number("zmp_gain", f.zmp_gain);
+      f.attitude_gain = t.number("attitude_gain", f.attitude_gain);
+      f.step_gain = t.number("step_gain", f.step_gain);
+      f.offset_leak_time = t.number("offset_leak_time", f.offset_leak_time);
+      f.com_stiffness = t.number("com_stiffness", f.com_stiffness);
+      t.finish();
+    }
     if (c.has("target")) sc.target_posture = joint_map(c.get("target"), "controller.target");
     sc.posture_start = c.non_negative("start", sc.posture_start);
     sc.posture_ramp = c.positive("ramp", sc.posture_ramp);

@@ -1,6 +1,7 @@
 #pragma once
 // A SIL scenario, read from a YAML file in sim/scenarios/ (format: docs/sim.md).
 // Malformed files are rejected with a message naming the key and its line.
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -24,6 +25,14 @@ struct ScheduledMode {
   app::ModeCommand mode{};
 };
 
+/// Firmware parameters a scenario may set (the rest are the firmware's defaults); NaN / -1: keep.
+struct FirmwareTuning {
+  int stabilizer = -1;                  ///< 0 off, 1 on
+  double dcm_gain = NAN, zmp_gain = NAN, attitude_gain = NAN, step_gain = NAN, offset_leak_time = NAN;
+  int torque_feedforward = -1;          ///< 0 off, 1 on
+  double com_stiffness = NAN;           ///< WBC CoM task K [1/s^2]
+};
+
 /// A horizontal (or any) force on the pelvis for a while: a push.
 struct Push {
   double t = 0, duration = 0.1;            ///< [s]
@@ -43,6 +52,7 @@ struct Scenario {
   // firmware controller
   std::vector<ScheduledMode> modes;  ///< in time order; the first one at t <= 0 is the initial mode
   double ramp_time = 1.0;            ///< [s] the firmware's start-up ramp to its standing posture
+  FirmwareTuning tuning;
   std::vector<Push> pushes;
   // posture-hold controller
   std::map<std::string, double> target_posture;  ///< joint targets reached by a ramp
