@@ -9,7 +9,8 @@
 //   void enter_safe_stop(SafeStopReason why);             // called once; afterwards only
 //                                                         // kBoardRead, kBoardWrite, kTelemetry run
 // A Clock is any class with  core::Nanoseconds now();  (steady).
-// Single-threaded: every member is called from the executive's own thread.
+// Single-threaded: every member is called from the executive's own thread (an operator's stop
+// request from another thread reaches it through a queue the application drains in a task).
 #include <cstdint>
 
 #include "fw/core/perf_counter.hpp"
@@ -50,7 +51,7 @@ class Executive {
   /// Validates and copies the table (execution order = table order), resets every counter.
   /// kInvalidInput (see last_check() for the rule and entry) leaves the executive unconfigured.
   Status configure(const TaskSpec* table, int n, const ExecSettings& s, Clock& clock) {
-    *this = Executive{};
+    reset();
     check_ = check_frame_table(table, n, s);
     if (!ok(check_.status)) return check_.status;
     settings_ = s;
@@ -160,6 +161,28 @@ class Executive {
 
  private:
   static constexpr bool valid(TaskId id) { return index_of(id) >= 0 && index_of(id) < kTaskCount; }
+
+  // Member by member (no whole-object temporary on a small bare-metal stack).
+  void reset() {
+    for (int k = 0; k < kTaskCount; ++k) {
+      tasks_[k] = TaskSpec{};
+      perf_[k] = core::PerfCounter{};
+      skipped_[k] = 0;
+      faults_[k] = 0;
+      consecutive_[k] = 0;
+      last_status_[k] = Status::kOk;
+      skip_next_[k] = false;
+    }
+    n_tasks_ = 0;
+    settings_ = ExecSettings{};
+    clock_ = nullptr;
+    frame_perf_ = core::PerfCounter{};
+    watchdog_ = Watchdog{};
+    tick_ = 0;
+    safe_stopped_ = false;
+    reason_ = SafeStopReason::kNone;
+    pending_ = SafeStopReason::kNone;
+  }
 
   template <class App>
   void on_overrun(App& app, const TaskSpec& t, FrameOutcome& out) {
