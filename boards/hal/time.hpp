@@ -9,7 +9,7 @@ namespace cocarry::hal {
 
 using Nanoseconds = core::Nanoseconds;  ///< [ns] on the board's monotonic clock
 
-constexpr Nanoseconds kFramePeriod{5'000'000};  ///< the 5 ms minor frame [ns]
+constexpr Nanoseconds kFramePeriod = core::kControlPeriod;  ///< the minor frame [ns] (fw/core/time.hpp)
 
 /// Raw count of a stamp [ns] (host transports need it for system calls).
 constexpr std::int64_t count_ns(Nanoseconds t) { return t.count(); }

@@ -31,7 +31,7 @@ Status fixed_capacity_smoke(FixedCapacityMatrix<double, 6, 6>& m, FixedCapacityV
 }  // namespace cocarry::core
 
 namespace cocarry::core {
-template class BasicTickCounter<5000000, 20>;
+template class BasicTickCounter<kControlPeriod.count(), kMinorPerMajor>;  // = TickCounter
 }  // namespace cocarry::core
 
 namespace cocarry::core {

@@ -1,7 +1,11 @@
 #pragma once
-// Time for the firmware: a Nanoseconds strong type (signed 64-bit count: +-292 years, arithmetic
-// saturates instead of wrapping) and the cyclic executive's tick arithmetic (DESIGN: 5 ms minor
-// frame, 100 ms major frame = 20 minor frames).
+// Time for the firmware: THE time type (Nanoseconds, a signed 64-bit count: +-292 years, arithmetic
+// saturates instead of wrapping), THE control period (kControlPeriod, 5 ms minor frame;
+// kMinorPerMajor = 20 minor frames per 100 ms major frame) and the cyclic executive's tick
+// arithmetic. Every other period in the firmware derives from kControlPeriod and kMinorPerMajor
+// (hal::kFramePeriod, wpg::kTickUs / kSamplePeriodUs, WbcSettings::dt, StabilizerSettings::dt).
+// The WPG still counts integer microseconds: to_micros() / Nanoseconds::from_micros() are the one
+// conversion (docs/core.md).
 #include <cstdint>
 #include <limits>
 
@@ -93,7 +97,26 @@ class BasicTickCounter {
   std::uint64_t tick_ = 0;
 };
 
+/// Integer microseconds of t, truncated toward zero (the WPG's time unit). Exact for every
+/// multiple of 1 us; from_micros(to_micros(t)) == t then.
+constexpr std::int64_t to_micros(Nanoseconds t) { return t.count() / 1000; }
+
+/// The control period: one tick of the controller = one minor frame of the cyclic executive
+/// (DESIGN: 5 ms). The single definition in the firmware.
+inline constexpr Nanoseconds kControlPeriod = Nanoseconds::from_millis(5);
+/// Minor frames per major frame: the WPG's MPC samples every kMinorPerMajor ticks (100 ms, Sect. 5).
+inline constexpr std::uint32_t kMinorPerMajor = 20;
+/// The major frame = the WPG's sample period T.
+inline constexpr Nanoseconds kMajorPeriod = kControlPeriod * static_cast<std::int64_t>(kMinorPerMajor);
+static_assert(kControlPeriod.count() % 1000 == 0, "the control period must be a whole number of microseconds");
+
+/// The control period in seconds as a scalar of the controller (dt of eq. 35, the stabilizer's tick).
+template <typename S>
+constexpr S control_period_seconds() {
+  return static_cast<S>(kControlPeriod.seconds<double>());
+}
+
 /// The controller's timing (DESIGN: one tick = 5 ms minor frame, 100 ms major frame).
-using TickCounter = BasicTickCounter<5000000, 20>;
+using TickCounter = BasicTickCounter<kControlPeriod.count(), kMinorPerMajor>;
 
 }  // namespace cocarry::core

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "fw/core/status.hpp"
+#include "fw/core/time.hpp"
 #include "fw/wbc/config.hpp"
 #include "solvers/qp/qp_types.hpp"
 
@@ -23,7 +24,7 @@ template <typename S>
 struct WbcSettings {
   using Vec3 = Eigen::Matrix<S, 3, 1>;
   using Mat3 = Eigen::Matrix<S, 3, 3>;
-  S dt = S(0.005);  ///< [s] control period (eq. 35)
+  S dt = core::control_period_seconds<S>();  ///< [s] control period (eq. 35)
 
   // Frames of the model (indices into Model::frame_*).
   int foot_frame[kFeet] = {-1, -1};          ///< [left, right] sole frames: origin at the sole centre, z = normal

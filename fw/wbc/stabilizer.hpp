@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "fw/core/status.hpp"
+#include "fw/core/time.hpp"
 
 namespace cocarry::wbc {
 
@@ -36,7 +37,7 @@ struct StabilizerSettings {
   S attitude_gain = S(0.5);        ///< [-] k_att: torso correction per rad of measured tilt error
   S max_attitude_correction = S(0.1);  ///< [rad] per axis saturation
   S gravity = S(9.81);             ///< [m/s^2]
-  S dt = S(0.005);                 ///< [s] tick
+  S dt = core::control_period_seconds<S>();  ///< [s] tick
   Status validate() const;
 };
 

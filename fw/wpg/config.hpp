@@ -4,13 +4,17 @@
 // are fixed by their bounds, never removed (CONVENTIONS.md: no resizing at state changes).
 #include <cstdint>
 
+#include "fw/core/time.hpp"
+
 namespace cocarry::wpg {
 
 inline constexpr int kHorizon = 16;                   ///< MPC samples N
-inline constexpr std::int64_t kSamplePeriodUs = 100000;  ///< MPC period T [us]
-inline constexpr std::int64_t kTickUs = 5000;         ///< whole-body controller period [us]
-inline constexpr std::int64_t kTicksPerSample = kSamplePeriodUs / kTickUs;
-static_assert(kSamplePeriodUs % kTickUs == 0, "the MPC period must be a whole number of 5 ms ticks");
+/// Periods in the WPG's integer microseconds, from the one definition (fw/core/time.hpp).
+inline constexpr std::int64_t kTickUs = core::to_micros(core::kControlPeriod);  ///< controller period [us]
+inline constexpr std::int64_t kTicksPerSample = std::int64_t{core::kMinorPerMajor};  ///< ticks per MPC sample
+inline constexpr std::int64_t kSamplePeriodUs = kTickUs * kTicksPerSample;      ///< MPC period T [us]
+static_assert(core::Nanoseconds::from_micros(kSamplePeriodUs) == core::kMajorPeriod,
+              "the MPC period is the executive's major frame");
 
 /// Footstep decision variables kept in the vector x of eq. 9 (free or fixed by bounds).
 inline constexpr int kMaxFootsteps = 3;

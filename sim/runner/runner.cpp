@@ -11,7 +11,9 @@
 namespace cocarry::sim {
 namespace {
 
-constexpr int kStepsPerTick = 5;  // 5 ms controller tick / 1 ms plant step
+constexpr double kTickSeconds = hal::kFramePeriod.seconds();  // the controller tick (fw/core/time.hpp)
+constexpr int kStepsPerTick = 5;  // controller tick / 1 ms plant step
+static_assert(hal::kFramePeriod == hal::Nanoseconds::from_millis(kStepsPerTick), "1 ms plant steps per tick");
 
 Eigen::Isometry3d palm_offset(bool right) {
   // rsdf/jvrc1/{r,l}_wrist.rsdf gripper surface origin in the wrist (= F/T sensor) frame.
@@ -367,7 +369,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   const double g = p.settings().gravity;
   sum.weight = desc_.total_mass * g;
   sum.object_weight = object_ ? object_->spec().mass * g : 0.0;
-  const long ticks = std::lround(sc_.duration / 0.005);
+  const long ticks = std::lround(sc_.duration / kTickSeconds);
   if (log) log_columns(*log);
   const Eigen::Vector3d rf0 = p.frame_pose("rfsensor").translation(), lf0 = p.frame_pose("lfsensor").translation();
   const double base_z0 = p.robot().body_pose(0).translation().z();
@@ -415,7 +417,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
       ++window;
     }
     if (log && k % sc_.log_every_ticks == 0) log_row(*log);
-    if (options.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds((k + 1) * 5'000'000L));
+    if (options.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds((k + 1) * hal::count_ns(hal::kFramePeriod)));
     if (options.progress && t - last_progress >= options.progress_every - 1e-9) {
       last_progress = t;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -429,7 +431,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   sum.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   sum.cpu_time = cpu_now() - cpu0;
   sum.duration = p.time();
-  sum.ticks = std::lround(sum.duration / 0.005);
+  sum.ticks = std::lround(sum.duration / kTickSeconds);
   sum.plant_steps = sum.ticks * kStepsPerTick;
   sum.real_time_factor = sum.wall_time > 0 ? sum.duration / sum.wall_time : 0;
   sum.us_per_plant_step = 1e6 * sum.wall_time / static_cast<double>(std::max(1L, sum.plant_steps));

@@ -54,6 +54,28 @@ TEST(TickCounter, MinorAndMajorFrames) {
   EXPECT_EQ(TickCounter(20).ticks_to_next_major(), 0u);
 }
 
+TEST(ControlPeriod, IsTheSpecsFiveMillisecondTickInTwentyPerMajorFrame) {
+  // DESIGN.md / spec Sect. 5: 5 ms whole-body tick, 100 ms WPG sample = 20 ticks.
+  static_assert(cocarry::core::kControlPeriod == Nanoseconds(5'000'000), "5 ms");
+  static_assert(cocarry::core::kMinorPerMajor == 20u, "20 minor frames per major frame");
+  static_assert(cocarry::core::kMajorPeriod == Nanoseconds(100'000'000), "100 ms");
+  static_assert(TickCounter::kMinorPeriod == cocarry::core::kControlPeriod, "the counter uses the one period");
+  static_assert(TickCounter::kMajorPeriod == cocarry::core::kMajorPeriod, "and the one major frame");
+  EXPECT_EQ(cocarry::core::control_period_seconds<double>(), 0.005);
+  EXPECT_EQ(cocarry::core::control_period_seconds<float>(), 0.005f);
+}
+
+TEST(Nanoseconds, MicrosecondConversionTruncatesTowardZero) {
+  using cocarry::core::to_micros;
+  EXPECT_EQ(to_micros(Nanoseconds(5'000'000)), 5000);
+  EXPECT_EQ(to_micros(Nanoseconds(1999)), 1);    // 1.999 us -> 1 us
+  EXPECT_EQ(to_micros(Nanoseconds(-1999)), -1);  // toward zero, not down
+  EXPECT_EQ(to_micros(Nanoseconds(999)), 0);
+  for (std::int64_t us : {std::int64_t{0}, std::int64_t{7}, std::int64_t{-123456}, std::int64_t{1} << 40}) {
+    EXPECT_EQ(to_micros(Nanoseconds::from_micros(us)), us) << us;  // round trip on whole microseconds
+  }
+}
+
 TEST(TickCounter, TickAtTime) {
   EXPECT_EQ(TickCounter::at(Nanoseconds(0)).tick(), 0u);
   EXPECT_EQ(TickCounter::at(Nanoseconds::from_millis(5) - Nanoseconds(1)).tick(), 0u);
