@@ -14,6 +14,7 @@
 //   16-22, L arm 23-29;  the 4 hand joints are held by the board (kHeldByBoard).
 #include <cstdint>
 
+#include "boards/hal/targets/hrp4.hpp"
 #include "boards/hrp4/bus/spec.hpp"
 
 namespace cocarry::hrp4 {
@@ -34,8 +35,9 @@ constexpr JointSpec held(const char* name, std::uint8_t address, double gear, st
 }
 }  // namespace hrp4_detail
 
-constexpr std::uint16_t kHrp4BusJoints = 34;
-constexpr std::uint16_t kHrp4ModelJoints = 30;
+inline constexpr const hal::TargetConfig& kTarget = hal::targets::kHrp4;
+constexpr std::uint16_t kHrp4BusJoints = kTarget.bus_joints;      ///< 34
+constexpr std::uint16_t kHrp4ModelJoints = kTarget.model_joints;  ///< 30
 
 inline constexpr JointSpec kHrp4Joints[kHrp4BusJoints] = {
     //                 name            addr model gear  dir  offset  lower   upper  vmax  kt
@@ -75,17 +77,24 @@ inline constexpr JointSpec kHrp4Joints[kHrp4BusJoints] = {
     hrp4_detail::joint("L_ANKLE_R",    0x26, 11, 160.0, -1,     0, -0.60,  0.60, 6.0, hrp4_detail::kKtLeg),
 };
 
+namespace hrp4_detail {
+constexpr ForceSensorSpec ft(const char* name, std::uint8_t address, hal::ForceSensor slot) {
+  return ForceSensorSpec{name, address, slot, 1.0e-3, 5.0e-5, kTarget.range(slot).force, kTarget.range(slot).torque};
+}
+}  // namespace hrp4_detail
+
+/// Slot order (hal::ForceSensor: ankles, wrists, each [left, right]); ranges from the target.
 inline constexpr ForceSensorSpec kHrp4ForceSensors[hal::kNumForceSensors] = {
-    //  name          addr  slot                         N/count  Nm/count  range N  range Nm
-    {"R_ANKLE_FS", 0x61, hal::ForceSensor::kRightAnkle, 1.0e-3, 5.0e-5, 1500.0, 150.0},
-    {"L_ANKLE_FS", 0x62, hal::ForceSensor::kLeftAnkle,  1.0e-3, 5.0e-5, 1500.0, 150.0},
-    {"R_WRIST_FS", 0x63, hal::ForceSensor::kRightWrist, 1.0e-3, 5.0e-5,  580.0,  20.0},
-    {"L_WRIST_FS", 0x64, hal::ForceSensor::kLeftWrist,  1.0e-3, 5.0e-5,  580.0,  20.0},
+    //               name         addr  slot                         (1 mN/count, 50 uNm/count)
+    hrp4_detail::ft("L_ANKLE_FS", 0x62, hal::ForceSensor::kLeftAnkle),
+    hrp4_detail::ft("R_ANKLE_FS", 0x61, hal::ForceSensor::kRightAnkle),
+    hrp4_detail::ft("L_WRIST_FS", 0x64, hal::ForceSensor::kLeftWrist),
+    hrp4_detail::ft("R_WRIST_FS", 0x63, hal::ForceSensor::kRightWrist),
 };
 
 inline constexpr BoardSpec kHrp4Board{
     kHrp4Joints, kHrp4BusJoints, kHrp4ModelJoints, kHrp4ForceSensors,
-    ImuSpec{"WAIST_IMU", 0x70, 1.0e-6, 1.0e-5, 35.0, 160.0},
+    ImuSpec{"WAIST_IMU", 0x70, 1.0e-6, 1.0e-5, kTarget.gyro_range, kTarget.accel_range},
     hal::Nanoseconds{12'000'000},  // stale after 12 ms: one lost 5 ms frame is tolerated, two are not
     0.1,         // [rad] encoder reading beyond a limit by more than this is implausible
 };
@@ -94,6 +103,7 @@ inline constexpr BoardSpec kHrp4Board{
 static_assert(check_board_spec(kHrp4Board), "HRP-4 board table is inconsistent");
 static_assert(model_map_is_bijection(kHrp4Joints, kHrp4BusJoints, kHrp4ModelJoints),
               "HRP-4 model order <-> bus order is not a bijection");
+static_assert(board_matches_target(kHrp4Board, kTarget), "HRP-4 board table differs from its target");
 
 constexpr std::uint16_t count_held(const JointSpec* j, std::uint16_t n) {
   std::uint16_t h = 0;

@@ -8,6 +8,7 @@
 // Model order = URDF order without the fingers (COMMON.md); bus order = URDF order.
 #include <cstdint>
 
+#include "boards/hal/targets/jvrc1_sil.hpp"
 #include "boards/hrp4/bus/spec.hpp"
 
 namespace cocarry::sil {
@@ -30,8 +31,9 @@ constexpr hrp4::JointSpec held(const char* name, std::uint8_t address, std::int8
 }
 }  // namespace sil_detail
 
-constexpr std::uint16_t kJvrcBusJoints = 44;
-constexpr std::uint16_t kJvrcModelJoints = 32;
+inline constexpr const hal::TargetConfig& kTarget = hal::targets::kJvrc1Sil;
+constexpr std::uint16_t kJvrcBusJoints = kTarget.bus_joints;      ///< 44
+constexpr std::uint16_t kJvrcModelJoints = kTarget.model_joints;  ///< 32
 
 inline constexpr hrp4::JointSpec kJvrcJointTable[kJvrcBusJoints] = {
     sil_detail::joint("R_HIP_P", 0x01,  0,  1,     0, -2.09439510239, 0.785398163397, 12.56636),
@@ -80,17 +82,24 @@ inline constexpr hrp4::JointSpec kJvrcJointTable[kJvrcBusJoints] = {
     sil_detail::held("L_LLITTLE", 0x2C, -1, -2.356194490191, 2.356194490191, 20.42034),
 };
 
+namespace sil_detail {
+constexpr hrp4::ForceSensorSpec ft(const char* name, std::uint8_t address, hal::ForceSensor slot) {
+  return hrp4::ForceSensorSpec{name, address, slot, 1.0e-3, 1.0e-4, kTarget.range(slot).force,
+                               kTarget.range(slot).torque};
+}
+}  // namespace sil_detail
+
+/// Slot order (hal::ForceSensor: ankles, wrists, each [left, right]); ranges from the target.
 inline constexpr hrp4::ForceSensorSpec kJvrcForceSensors[hal::kNumForceSensors] = {
-    // Generous ranges: the SIL plant must never look implausible in a normal scenario.
-    {"R_ANKLE_P_S", 0x61, hal::ForceSensor::kRightAnkle, 1.0e-3, 1.0e-4, 3000.0, 300.0},
-    {"L_ANKLE_P_S", 0x62, hal::ForceSensor::kLeftAnkle, 1.0e-3, 1.0e-4, 3000.0, 300.0},
-    {"R_WRIST_Y_S", 0x63, hal::ForceSensor::kRightWrist, 1.0e-3, 1.0e-4, 1000.0, 200.0},
-    {"L_WRIST_Y_S", 0x64, hal::ForceSensor::kLeftWrist, 1.0e-3, 1.0e-4, 1000.0, 200.0},
+    sil_detail::ft("L_ANKLE_P_S", 0x62, hal::ForceSensor::kLeftAnkle),
+    sil_detail::ft("R_ANKLE_P_S", 0x61, hal::ForceSensor::kRightAnkle),
+    sil_detail::ft("L_WRIST_Y_S", 0x64, hal::ForceSensor::kLeftWrist),
+    sil_detail::ft("R_WRIST_Y_S", 0x63, hal::ForceSensor::kRightWrist),
 };
 
 inline constexpr hrp4::BoardSpec kJvrc1Board{
     kJvrcJointTable, kJvrcBusJoints, kJvrcModelJoints, kJvrcForceSensors,
-    hrp4::ImuSpec{"pelvis_imu", 0x70, 1.0e-6, 1.0e-5, 35.0, 160.0},
+    hrp4::ImuSpec{"pelvis_imu", 0x70, 1.0e-6, 1.0e-5, kTarget.gyro_range, kTarget.accel_range},
     hal::Nanoseconds{12'000'000},  // [ns] stale after two lost frames
     0.1,         // [rad]
 };
@@ -98,6 +107,7 @@ inline constexpr hrp4::BoardSpec kJvrc1Board{
 static_assert(hrp4::check_board_spec(kJvrc1Board), "JVRC-1 SIL board table is inconsistent");
 static_assert(hrp4::model_map_is_bijection(kJvrcJointTable, kJvrcBusJoints, kJvrcModelJoints),
               "JVRC-1 model order <-> bus order is not a bijection");
+static_assert(hrp4::board_matches_target(kJvrc1Board, kTarget), "JVRC-1 SIL board table differs from its target");
 
 constexpr const hrp4::BoardSpec& jvrc1_board_spec() { return kJvrc1Board; }
 

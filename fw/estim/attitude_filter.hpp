@@ -11,6 +11,7 @@
 
 #include "fw/core/status.hpp"
 #include "fw/estim/samples.hpp"
+#include "fw/estim/sensor_ranges.hpp"
 
 namespace cocarry::estim {
 
@@ -18,8 +19,8 @@ template <typename S>
 struct AttitudeSettings {
   S accel_gain = S(1);             ///< [1/s] k_acc: crossover of the complementary filter
   S accel_tolerance = S(0.1);      ///< relative | |a| / g - 1 | above which the accel is ignored
-  S gyro_limit = S(20);            ///< [rad/s] per axis sensor range
-  S accel_limit = S(80);           ///< [m/s^2] per axis sensor range
+  S gyro_limit = estim::gyro_limit<S>();    ///< [rad/s] per axis sensor range (the target's IMU)
+  S accel_limit = estim::accel_limit<S>();  ///< [m/s^2] per axis sensor range
   S max_dt = S(0.05);              ///< [s] larger gaps are integrated as max_dt (and reported stale)
   std::uint64_t timeout_us = 20000;
   S gravity = S(9.81);

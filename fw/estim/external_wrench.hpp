@@ -16,6 +16,7 @@
 #include "fw/core/status.hpp"
 #include "fw/estim/samples.hpp"
 #include "fw/estim/sensor_compensation.hpp"
+#include "fw/estim/sensor_ranges.hpp"
 
 namespace cocarry::estim {
 
@@ -25,8 +26,8 @@ template <typename S>
 struct ExternalWrenchSettings {
   int n_sensors = 2;                                 ///< active wrist sensors (<= kMaxWristSensors)
   SensorCompensation<S> compensation[kMaxWristSensors] = {};
-  S force_limit = S(290);                            ///< [N] per axis range (ATI Mini40 SI-290-10)
-  S torque_limit = S(10);                            ///< [N m] per axis range
+  S force_limit = wrist_limits<S>().force;           ///< [N] per axis range (the target's wrist F/T)
+  S torque_limit = wrist_limits<S>().torque;         ///< [N m] per axis range
   std::uint64_t timeout_us = 20000;                  ///< older samples are stale (4 ticks)
   S gravity = S(9.81);                               ///< [m/s^2]
   Status validate() const;

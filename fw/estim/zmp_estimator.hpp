@@ -10,10 +10,12 @@
 #include "fw/core/status.hpp"
 #include "fw/estim/samples.hpp"
 #include "fw/estim/sensor_compensation.hpp"
+#include "fw/estim/sensor_ranges.hpp"
 
 namespace cocarry::estim {
 
-enum class FootIndex : int { kLeft = 0, kRight = 1 };
+/// Samples and poses are [left, right]: the firmware's side order (hal::Side, side_index()).
+using FootIndex = hal::Side;
 
 enum class MeasuredSupport : std::uint8_t { kNone, kLeft, kRight, kDouble };
 
@@ -22,8 +24,8 @@ struct ZmpSettings {
   SensorCompensation<S> compensation[2] = {};  ///< [left, right] sole mass below the sensor, bias
   S contact_force = S(20);                     ///< [N] normal force above which a foot is in contact
   S ground_height = S(0);                      ///< [m] world z of the ground plane
-  S force_limit = S(2000);                     ///< [N] per axis sensor range
-  S torque_limit = S(300);                     ///< [N m] per axis sensor range
+  S force_limit = ankle_limits<S>().force;     ///< [N] per axis sensor range (the target's ankle F/T)
+  S torque_limit = ankle_limits<S>().torque;   ///< [N m] per axis sensor range
   std::uint64_t timeout_us = 20000;
   S gravity = S(9.81);
   Status validate() const;

@@ -3,9 +3,14 @@
 // Every state is a configuration of the same QP storage: the table below is data, not code.
 #include <cstdint>
 
+#include "boards/hal/sensors.hpp"
+
 namespace cocarry::wbc {
 
-inline constexpr int kFeet = 2;               ///< [left, right]
+/// Every per-foot array is [left, right]: the firmware's one side order (hal::Side).
+inline constexpr int kFeet = hal::kNumSides;
+inline constexpr int kLeft = hal::side_index(hal::Side::kLeft);    ///< index of the left foot
+inline constexpr int kRight = hal::side_index(hal::Side::kRight);  ///< index of the right foot
 inline constexpr int kFootCorners = 4;        ///< contact points per sole (eq. 26: corners)
 inline constexpr int kMaxContactPoints = kFeet * kFootCorners;
 inline constexpr int kMaxGenerators = 8;      ///< friction-cone generators per point (capacity)
@@ -46,7 +51,7 @@ constexpr const char* to_string(WbcState s) {
 
 /// The objectives and constraints of one subtask on top of the base formulation (eq. 27).
 struct SubtaskConfig {
-  bool contact[kFeet];   ///< contact constraints (eq. 43) on [left, right] sole
+  bool contact[kFeet];   ///< contact constraints (eq. 43) on [left, right] sole (kLeft, kRight)
   bool com_tracking;     ///< f_tr on the WPG's c_des(t) (walking) instead of f_sp to the feet middle
   bool torso;            ///< f_sp on the torso orientation (walking states)
   bool swing;            ///< f_tr on the swing sole (the foot without contact)

@@ -73,7 +73,7 @@ struct WbcSettings {
                      friction_coefficient > S(0) && guard_force > S(0) && failure_damping >= S(0) &&
                      torque_limit_scale > S(0) && contact_velocity_damping >= S(0) && hold_velocity_damping >= S(0) &&
                      contact_position_gain >= S(0) && std::isfinite(contact_position_gain);
-    const bool masks = contact_mask[0] <= 0x3F && contact_mask[1] <= 0x3F;
+    const bool masks = contact_mask[kLeft] <= 0x3F && contact_mask[kRight] <= 0x3F;
     const bool counts = masks && generators >= 3 && generators <= kMaxGenerators && n_grasp >= 0 &&
                         n_grasp <= kMaxGraspPoints && (n_grasp == 0 || (object_anchor >= 0 && object_anchor < n_grasp));
     const TaskGains<S> all[] = {com, torso, swing, grasp, object, posture};

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "boards/hal/sensors.hpp"
+
 #include "sim/plant/ft_sensors.hpp"
 #include "sim/plant/multibody_builder.hpp"
 #include "sim/plant/robot_description.hpp"
@@ -21,7 +23,14 @@
 
 namespace cocarry::sim {
 
-enum FtSite : int { kFtRightFoot = 0, kFtLeftFoot = 1, kFtRightHand = 2, kFtLeftHand = 3, kNumFt = 4 };
+/// The plant's F/T sites in the firmware's slot order (hal::ForceSensor: ankles, wrists, [left, right]).
+enum FtSite : int {
+  kFtLeftFoot = hal::sensor_index(hal::ForceSensor::kLeftAnkle),
+  kFtRightFoot = hal::sensor_index(hal::ForceSensor::kRightAnkle),
+  kFtLeftHand = hal::sensor_index(hal::ForceSensor::kLeftWrist),
+  kFtRightHand = hal::sensor_index(hal::ForceSensor::kRightWrist),
+  kNumFt = hal::kNumForceSensors
+};
 const char* ft_site_name(int site);
 
 struct NoiseSettings {
@@ -51,8 +60,8 @@ struct PlantSettings {
   BuildOptions build = jvrc1_build_options();
   ServoSettings servo;
   NoiseSettings noise;
-  /// Sensor frames (URDF link names): right foot, left foot, right hand, left hand; IMU.
-  std::array<std::string, kNumFt> ft_frames{"rfsensor", "lfsensor", "rhsensor", "lhsensor"};
+  /// Sensor frames (URDF link names), FtSite order: left foot, right foot, left hand, right hand; IMU.
+  std::array<std::string, kNumFt> ft_frames{"lfsensor", "rfsensor", "lhsensor", "rhsensor"};  ///< FtSite order
   std::string imu_frame = "gyrometer";
 };
 

@@ -17,6 +17,12 @@ cocarry_add_test(test_boards_tables
 cocarry_add_test(test_boards_bus_board
   SOURCES test_bus_board.cpp test_validate.cpp
   DEPS cocarry_hrp4 cocarry_sil LABELS unit)
+# The per-target configuration against the generated model and the firmware components.
+if(TARGET cocarry_wbc AND TARGET cocarry_model)
+  cocarry_add_test(test_boards_target_config
+    SOURCES test_target_config.cpp
+    DEPS cocarry_sil cocarry_wbc cocarry_model LABELS unit)
+endif()
 cocarry_add_test(test_boards_sil_lockstep
   SOURCES test_sil_lockstep.cpp
   DEPS cocarry_sil LABELS unit)

@@ -99,16 +99,17 @@ TEST_F(Hrp4BoardTest, JointOrderMapsModelToBus) {
 }
 
 TEST_F(Hrp4BoardTest, SensorsAndTorqueComeThroughWithTheirUnits) {
-  rig->ft[2][0] = 12.5;     // R wrist fx [N]
-  rig->ft[2][5] = -0.75;    // R wrist nz [Nm]
-  rig->ft[0][2] = 380.0;    // R ankle fz
+  const int rw = hal::sensor_index(hal::ForceSensor::kRightWrist), ra = hal::sensor_index(hal::ForceSensor::kRightAnkle);
+  rig->ft[rw][0] = 12.5;     // R wrist fx [N]
+  rig->ft[rw][5] = -0.75;    // R wrist nz [Nm]
+  rig->ft[ra][2] = 380.0;    // R ankle fz
   const std::uint16_t hip = bus_index("L_HIP_P");
   rig->state[hip].tau = -20.0;  // [Nm], direction -1 joint
   settle();
-  EXPECT_NEAR(s.ft[2].wrench[0], 12.5, 1e-3);
-  EXPECT_NEAR(s.ft[2].wrench[5], -0.75, 5e-5);
-  EXPECT_NEAR(s.ft[0].wrench[2], 380.0, 1e-3);
-  EXPECT_TRUE(s.ft[0].valid);
+  EXPECT_NEAR(s.ft[rw].wrench[0], 12.5, 1e-3);
+  EXPECT_NEAR(s.ft[rw].wrench[5], -0.75, 5e-5);
+  EXPECT_NEAR(s.ft[ra].wrench[2], 380.0, 1e-3);
+  EXPECT_TRUE(s.ft[ra].valid);
   EXPECT_NEAR(s.imu.accel[2], 9.81, 1e-5);
   EXPECT_NEAR(s.imu.gyro[1], -0.02, 1e-6);
   // current quantum 1 mA x 0.0302 Nm/A x 160 = 4.832e-3 Nm
@@ -232,10 +233,12 @@ TEST_F(Hrp4BoardTest, ImplausibleValuesAreRangeErrors) {
   rig->cycle(s);
   EXPECT_FALSE(s.joints[3].valid);
   rig->state[k].temperature = 40.0;
-  rig->ft[3][1] = 900.0;  // wrist sensor rated 580 N: 1.5x exceeded
+  const int lw = hal::sensor_index(hal::ForceSensor::kLeftWrist);
+  ASSERT_EQ(kHrp4ForceSensors[lw].force_range, 580.0);  // HRP-4's wrist rating (boards/hal/targets/hrp4.hpp)
+  rig->ft[lw][1] = 900.0;  // wrist sensor rated 580 N: 1.5x exceeded
   rig->board.write(c);
   rig->cycle(s);
-  EXPECT_FALSE(s.ft[3].valid);
+  EXPECT_FALSE(s.ft[lw].valid);
   EXPECT_TRUE(s.joints[3].valid);
 }
 

@@ -38,7 +38,7 @@ struct ToyPlant {
       }
     }
     p.sensors.accel[2] = 9.81;
-    p.sensors.ft[hal::kNumForceSensors - 1][2] = -25.0;  // left wrist: 2.5 kg hanging
+    p.sensors.ft[hal::sensor_index(hal::ForceSensor::kLeftWrist)][2] = -25.0;  // left wrist: 2.5 kg hanging
     p.port.send_sensors(p.sensors);
     ++p.steps;
   }
@@ -86,7 +86,7 @@ TEST_F(SilTest, ClosedLoopThroughTheBusConvergesLikeTheContinuousPd) {
   EXPECT_NEAR(plant->cmd.joints[thumb].kp, 10.0, 0.05);
   EXPECT_NEAR(plant->cmd.joints[thumb].q_ref, 0.0, 1e-5);
   EXPECT_EQ(s.n_joints, 32);
-  EXPECT_NEAR(s.ft[static_cast<int>(hal::ForceSensor::kLeftWrist)].wrench[2], -25.0, 1e-3);
+  EXPECT_NEAR(s.ft[hal::sensor_index(hal::ForceSensor::kLeftWrist)].wrench[2], -25.0, 1e-3);
   EXPECT_NEAR(s.imu.accel[2], 9.81, 1e-5);
   EXPECT_EQ(plant->port.health().crc_errors, 0u);
   EXPECT_EQ(s.health.frames_lost, 0u);

@@ -78,7 +78,10 @@ TEST(Attitude, ImpactAccelerationIsIgnoredAndBadSamplesHold) {
   const Eigen::Quaterniond held = f.output().orientation;
   EXPECT_EQ(f.update(imu(Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0), static_accel(0, 0), 10000), 10000).status,
             Status::kInvalidInput);
-  EXPECT_EQ(f.update(imu(Vec3(30, 0, 0), static_accel(0, 0), 10000), 10000).status, Status::kOutOfRange);
+  // The default range is the firmware target's gyro rating (JVRC-1 SIL: 35 rad/s).
+  EXPECT_EQ(AttitudeSettings<double>{}.gyro_limit, 35.0);
+  const double beyond = 1.2 * AttitudeSettings<double>{}.gyro_limit;
+  EXPECT_EQ(f.update(imu(Vec3(beyond, 0, 0), static_accel(0, 0), 10000), 10000).status, Status::kOutOfRange);
   EXPECT_EQ(f.update(imu(Vec3(1, 0, 0), static_accel(0, 0), 10000), 40000).status, Status::kStale);
   EXPECT_EQ(f.update(imu(Vec3(1, 0, 0), static_accel(0, 0), 5000), 5000).status, Status::kStale);  // repeated stamp
   EXPECT_TRUE(f.output().orientation.coeffs().isApprox(held.coeffs()));

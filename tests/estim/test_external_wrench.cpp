@@ -140,17 +140,25 @@ TEST(ExternalWrench, NaNSaturationAndStaleHoldTheLastValidReading) {
   EXPECT_EQ(out.status, Status::kInvalidInput);
   EXPECT_NEAR(out.h_ext(0), 5.0 + 7.0, 1e-12);  // left held at 5 N, right fresh 7 N
 
-  s[0].force = Vec3(400, 0, 0);  // beyond the 290 N range
+  // The default range is the firmware target's wrist sensor rating (JVRC-1 SIL: 1000 N).
+  EXPECT_EQ(no_hands().force_limit, hal::kFirmwareTarget.range(hal::ForceSensor::kRightWrist).force);
+  EXPECT_EQ(no_hands().force_limit, 1000.0);
+  s[0].force = Vec3(1.2 * no_hands().force_limit, 0, 0);  // beyond the range
   out = est.update(s, p, Vec3(0, 0, 0.8), 6000);
   EXPECT_EQ(out.sensor_status[0], Status::kOutOfRange);
   EXPECT_NEAR(out.h_ext(0), 12.0, 1e-12);
+
+  s[0].force = Vec3(0.9 * no_hands().force_limit, 0, 0);  // within the range: accepted
+  out = est.update(s, p, Vec3(0, 0, 0.8), 6000);
+  EXPECT_EQ(out.sensor_status[0], Status::kOk);
+  EXPECT_NEAR(out.h_ext(0), 900.0 + 7.0, 1e-9);
 
   s[0].force = Vec3(1, 0, 0);
   s[0].stamp_us = 1000;  // 30 ms old: stale
   out = est.update(s, p, Vec3(0, 0, 0.8), 31000);
   EXPECT_EQ(out.sensor_status[0], Status::kStale);
   EXPECT_EQ(out.sensor_status[1], Status::kStale);
-  EXPECT_NEAR(out.h_ext(0), 12.0, 1e-12);
+  EXPECT_NEAR(out.h_ext(0), 907.0, 1e-9);  // both held at their last valid readings
   EXPECT_EQ(est.capture_load(), Status::kNotReady);  // never capture held values
 }
 

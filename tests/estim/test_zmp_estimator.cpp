@@ -96,7 +96,9 @@ TEST(Zmp, NoContactNaNAndStaleKeepThePreviousZmp) {
   EXPECT_EQ(est.output().zmp, before);
 
   f.s[1].torque.x() = 0;
-  f.s[1].force.z() = 2500;  // beyond the sensor range
+  // The default range is the firmware target's ankle F/T rating (JVRC-1 SIL: 3000 N).
+  EXPECT_EQ(ZmpSettings<double>{}.force_limit, 3000.0);
+  f.s[1].force.z() = 1.2 * ZmpSettings<double>{}.force_limit;  // beyond the sensor range
   EXPECT_EQ(est.update(f.s, f.p, 0).status, Status::kOutOfRange);
   f.s[1].force.z() = 800;
   EXPECT_EQ(est.update(f.s, f.p, 50000).status, Status::kStale);  // stamps 0, now 50 ms

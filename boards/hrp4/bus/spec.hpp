@@ -6,6 +6,7 @@
 
 #include "boards/hal/frames.hpp"
 #include "boards/hal/sensors.hpp"
+#include "boards/hal/target.hpp"
 
 namespace cocarry::hrp4 {
 
@@ -146,6 +147,17 @@ constexpr bool check_board_spec(const BoardSpec& b) {
   }
   return model_map_is_bijection(b.joints, b.n_joints, b.n_model_joints) && addresses_unique(b) &&
          sensors_are_sane(b) && b.stale_timeout > hal::Nanoseconds{} && b.range_margin >= 0.0;
+}
+
+/// The board table is the table of its target (boards/hal/targets/): same joint counts, F/T
+/// slots with the target's ranges, IMU ranges. Evaluated in a static_assert next to each table.
+constexpr bool board_matches_target(const BoardSpec& b, const hal::TargetConfig& t) {
+  if (b.n_joints != t.bus_joints || b.n_model_joints != t.model_joints) return false;
+  for (std::uint8_t k = 0; k < hal::kNumForceSensors; ++k) {
+    const hal::WrenchRange& r = t.ft_range[k];
+    if (b.ft[k].force_range != r.force || b.ft[k].torque_range != r.torque) return false;
+  }
+  return b.imu.gyro_range == t.gyro_range && b.imu.accel_range == t.accel_range;
 }
 
 }  // namespace cocarry::hrp4
