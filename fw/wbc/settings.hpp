@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "fw/core/status.hpp"
+#include "fw/core/time.hpp"
 #include "fw/wbc/config.hpp"
 #include "solvers/qp/qp_types.hpp"
 
@@ -23,7 +24,7 @@ template <typename S>
 struct WbcSettings {
   using Vec3 = Eigen::Matrix<S, 3, 1>;
   using Mat3 = Eigen::Matrix<S, 3, 3>;
-  S dt = S(0.005);  ///< [s] control period (eq. 35)
+  S dt = core::control_period_seconds<S>();  ///< [s] control period (eq. 35)
 
   // Frames of the model (indices into Model::frame_*).
   int foot_frame[kFeet] = {-1, -1};          ///< [left, right] sole frames: origin at the sole centre, z = normal
@@ -72,7 +73,7 @@ struct WbcSettings {
                      friction_coefficient > S(0) && guard_force > S(0) && failure_damping >= S(0) &&
                      torque_limit_scale > S(0) && contact_velocity_damping >= S(0) && hold_velocity_damping >= S(0) &&
                      contact_position_gain >= S(0) && std::isfinite(contact_position_gain);
-    const bool masks = contact_mask[0] <= 0x3F && contact_mask[1] <= 0x3F;
+    const bool masks = contact_mask[kLeft] <= 0x3F && contact_mask[kRight] <= 0x3F;
     const bool counts = masks && generators >= 3 && generators <= kMaxGenerators && n_grasp >= 0 &&
                         n_grasp <= kMaxGraspPoints && (n_grasp == 0 || (object_anchor >= 0 && object_anchor < n_grasp));
     const TaskGains<S> all[] = {com, torso, swing, grasp, object, posture};
