@@ -68,8 +68,8 @@ SparseRow<S> Condensing<S>::zmp_relative_row(int k, int axis, const AxisState<S>
   }
   // Support frame origin.
   const SampleFrame<S>& f = sc.sample[k];
-  if (f.footstep < 0) {
-    r.constant -= sc.stand_origin(axis);
+  if (f.footstep < 0) {  // a known frame (standing, or a fixed footstep)
+    r.constant -= f.origin(axis);
     return r;
   }
   r.constant -= axis == 0 ? sc.foot0_pose.x : sc.foot0_pose.y;

@@ -79,11 +79,19 @@ bool assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
         for (int i = 0; i < ey.nnz; ++i) qp.C(row, ey.idx[i]) += R(1, a) * ey.val[i];
       }
       const S c = R(0, a) * ex.constant + R(1, a) * ey.constant;
-      qp.set_row_range(row, fr.lo(a) - c, fr.hi(a) - c);
+      if (ref.zmp_free) {
+        qp.set_row_free(row);
+      } else {
+        qp.set_row_range(row, fr.lo(a) - c, fr.hi(a) - c);
+      }
     }
     // w1 tracking term.
     for (int axis = 0; axis < 2; ++axis) {
       SparseRow<S> r;
+      if (ref.stop) {
+        accumulate(com_combination(cd, k, axis, x0[axis], S(0), S(1), S(0)), st.w_stop, matrices, qp);
+        continue;
+      }
       switch (st.mode) {
         case Mode::kStandard:
           r = com_combination(cd, k, axis, x0[axis], S(0), S(1), S(0));

@@ -5,6 +5,7 @@
 //        r_lo <= r~ <= r_hi                  (eq. 16; footsteps outside the horizon: lo = hi)
 //        f_lo <= f~ <= f_hi                  (eq. 22, leader with the wrench in x)
 // tracking: standard  c_dot - v_ref                                  (velocity tracking)
+//           stop      c_dot                                          (recovery plan, any mode)
 //           leader    (c_ddot_ref - c_ddot) + B (c_dot_ref - c_dot) + K (c_ref - c)   (eq. 20-21)
 //           follower  (M c_ddot + B c_dot + K (c - c_anchor) - f) / m  (eq. 17-18; / m: same units)
 // Objectives are sums of squared sparse rows (condensing.hpp): H = sum w a a', g = sum w b a
@@ -29,6 +30,12 @@ struct TrackingReference {
   Vec2<S> velocity{Vec2<S>::Zero()};        ///< standard: v_ref; leader: c_dot_ref
   Vec2<S> position[kHorizon];               ///< leader: c_ref(t_k)
   Vec2<S> anchor{Vec2<S>::Zero()};          ///< follower: rest position of the stiffness K
+  /// Recovery plan (generator.hpp): whatever the mode, the tracking term is w_stop ||c_dot||^2
+  /// on both axes (come to rest); the mode's wrench still enters the ZMP (eq. 7).
+  bool stop{false};
+  /// Relaxed recovery: the ZMP rows (eq. 14) are left free; only the w3 term keeps the ZMP near
+  /// its support (always feasible).
+  bool zmp_free{false};
 };
 
 /// Everything H and C depend on besides the Settings (fixed after init): the eq. 7 coefficients

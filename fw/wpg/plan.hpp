@@ -8,6 +8,7 @@
 #include "fw/wpg/config.hpp"
 #include "fw/wpg/lipm.hpp"
 #include "fw/wpg/reference.hpp"
+#include "fw/wpg/step_plan.hpp"
 #include "fw/wpg/types.hpp"
 
 namespace cocarry::wpg {
@@ -24,6 +25,7 @@ struct Plan {
   bool valid{false};
   std::int64_t t0_us{0};        ///< time of sample 0
   std::uint32_t sequence{0};
+  GaitTiming timing{};                  ///< step timing this plan was solved for (sample() reads it)
   AxisState<S> state[2][kHorizon + 1];  ///< per axis, planned [c, c_dot, c_ddot] at samples 0..N
   S jerk[2][kHorizon]{};                ///< per axis, jerk over (t_k, t_k+1]
   Vec3<S> force[kHorizon];              ///< wrench at samples 1..N (predicted or decided)

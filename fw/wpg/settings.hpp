@@ -1,5 +1,6 @@
 #pragma once
-// Parameters of the walking pattern generator, read at initialisation (CONVENTIONS.md).
+// Parameters of the walking pattern generator, read at initialisation (CONVENTIONS.md); the
+// mode and its weights can change at run time (Wpg::request()).
 // Defaults: JVRC-1 (62.4 kg, CoM ~0.8 m, 0.20 x 0.08 m soles) and the spec's experiments
 // (t_swf = 0.7 s, r_sth = 0.07 m, 0.1 m/s); the whole-body side passes the model's real values.
 #include <cmath>
@@ -33,6 +34,14 @@ enum class Predictor : std::uint8_t {
   kLinear = 1,    ///< linear extrapolation of the last two MPC samples, clamped
 };
 
+/// The weights that differ per mode (Settings::for_mode; Wpg::request() switches them).
+template <typename S>
+struct ModeWeights {
+  S w_track{S(10)};
+  S w_track_lateral{S(0.01)};
+  S w_zmp{S(1)};
+};
+
 template <typename S>
 struct Settings {
   Mode mode{Mode::kStandard};
@@ -52,7 +61,10 @@ struct Settings {
   // Footstep bounds in the preceding foot's frame (eq. 15); y mirrored for a right foot.
   S step_x_min{S(-0.10)};
   S step_x_max{S(0.20)};
-  S step_y_min{S(0.16)};   ///< |y| lower bound (no crossing)
+  /// |y| lower bound. The MPC's ZMP and sway costs grow with the stance width, so the stance
+  /// settles on this bound (0.16 made the default gait 3 cm narrow and asymmetric): the default
+  /// holds the nominal width within 5 mm.
+  S step_y_min{S(0.185)};
   S step_y_max{S(0.26)};
   S max_turn_per_step{S(0.3)};  ///< [rad] planned yaw change per step
 
@@ -77,6 +89,7 @@ struct Settings {
   S w_footstep_lateral{S(0)};
 
   S max_jerk{S(50)};        ///< |CoM jerk| bound [m/s^3] (simple bounds on u~)
+  S w_stop{S(10)};          ///< recovery plans: weight of ||c_dot||^2, both axes (come to rest)
 
   /// Reuse H, C and their factorisation from the gait-phase slot when their inputs are equal
   /// (config.hpp kPhaseWorkspaces). false: assemble everything and refactorise every tick (the
@@ -104,22 +117,29 @@ struct Settings {
 
   /// Defaults tuned per mode: velocity tracking needs a strong w_1; the leader and follower keep
   /// the ZMP centred first (w_3 >> w_1) so that a slowly growing pull is absorbed by leaning.
+  static ModeWeights<S> mode_weights(Mode m) {
+    ModeWeights<S> w;
+    if (m == Mode::kStandard) {
+      w = {S(10), S(0.01), S(1)};
+    } else if (m == Mode::kFollower) {
+      // Eq. 17-19 in both directions: a weaker lateral term (0.01, the former default) let the
+      // ZMP centring win and a 35 N lateral push moved the CoM at 3 mm/s.
+      w = {S(10), S(1), S(10)};
+    } else {
+      w = {S(1), S(0.1), S(10)};
+    }
+    return w;
+  }
+  void set_weights(const ModeWeights<S>& w) {
+    w_track = w.w_track;
+    w_track_lateral = w.w_track_lateral;
+    w_zmp = w.w_zmp;
+  }
+  ModeWeights<S> weights() const { return {w_track, w_track_lateral, w_zmp}; }
   static Settings for_mode(Mode m) {
     Settings s;
     s.mode = m;
-    if (m == Mode::kStandard) {
-      s.w_track = S(10);
-      s.w_zmp = S(1);
-      s.w_track_lateral = S(0.01);
-    } else if (m == Mode::kFollower) {
-      s.w_track = S(10);
-      s.w_zmp = S(10);
-      s.w_track_lateral = S(0.01);
-    } else {
-      s.w_track = S(1);
-      s.w_zmp = S(10);
-      s.w_track_lateral = S(0.1);
-    }
+    s.set_weights(mode_weights(m));
     return s;
   }
 
@@ -149,7 +169,7 @@ struct Settings {
       if (imp_mass[a] + imp_damping[a] + imp_stiffness[a] <= S(0)) return false;
       if (!nonneg(lead_damping[a]) || !nonneg(lead_stiffness[a])) return false;
     }
-    if (!pos(max_jerk)) return false;
+    if (!pos(max_jerk) || !pos(w_stop)) return false;
     if (!nonneg(wrench_force_max) || !nonneg(wrench_torque_max)) return false;
     if (!pos(max_force) || !pos(max_torque) || !pos(min_normal_force) || !pos(max_velocity)) return false;
     return true;

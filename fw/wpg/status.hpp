@@ -16,6 +16,11 @@ enum class WpgStatus : std::uint8_t {
   kInfeasible,           ///< the MPC QP has no solution: previous plan kept
   kSolverFailure,        ///< the QP solver hit its iteration cap or broke down: previous plan kept
   kPlanExhausted,        ///< the kept plan's horizon is used up: the reference holds its last state
+  kInvalidCommand,       ///< request(): NaN/Inf, out of range or unsupported mode: previous command kept
+  kRecoveryStop,         ///< the MPC failed; a stop plan was published: finish the step in progress, then
+                         ///< stand in double support, CoM to rest with the ZMP inside the support
+  kRecoveryRelaxed,      ///< as kRecoveryStop, but no stop keeps the ZMP inside the support under this
+                         ///< wrench (the state is outside the capture region): ZMP bounds relaxed
 };
 
 constexpr const char* to_string(WpgStatus s) {
@@ -29,6 +34,9 @@ constexpr const char* to_string(WpgStatus s) {
     case WpgStatus::kInfeasible: return "infeasible";
     case WpgStatus::kSolverFailure: return "solver_failure";
     case WpgStatus::kPlanExhausted: return "plan_exhausted";
+    case WpgStatus::kInvalidCommand: return "invalid_command";
+    case WpgStatus::kRecoveryStop: return "recovery_stop";
+    case WpgStatus::kRecoveryRelaxed: return "recovery_relaxed";
   }
   return "unknown";
 }
@@ -40,9 +48,12 @@ constexpr Status to_status(WpgStatus s) {
     case WpgStatus::kNotReady: return Status::kNotReady;
     case WpgStatus::kInvalidSettings:
     case WpgStatus::kInvalidWrench:
-    case WpgStatus::kInvalidReference: return Status::kInvalidInput;
+    case WpgStatus::kInvalidReference:
+    case WpgStatus::kInvalidCommand: return Status::kInvalidInput;
     case WpgStatus::kNoNormalForce: return Status::kOutOfRange;
-    case WpgStatus::kInfeasible: return Status::kInfeasible;
+    case WpgStatus::kInfeasible:
+    case WpgStatus::kRecoveryStop:
+    case WpgStatus::kRecoveryRelaxed: return Status::kInfeasible;
     case WpgStatus::kSolverFailure: return Status::kNumericalFailure;
     case WpgStatus::kPlanExhausted: return Status::kStale;
   }

@@ -239,8 +239,8 @@ TEST(WpgSchedule, FramesFollowTheStepPlan) {
     EXPECT_NEAR(sc.sample[k].lo.y(), -0.03, 1e-15);
   }
   // Right-foot bounds are mirrored (eq. 15).
-  EXPECT_NEAR(sc.step[1].hi.y(), -0.16, 1e-15);
-  EXPECT_NEAR(sc.step[2].lo.y(), 0.16, 1e-15);
+  EXPECT_NEAR(sc.step[1].hi.y(), -fx.st.step_y_min, 1e-15);
+  EXPECT_NEAR(sc.step[2].lo.y(), fx.st.step_y_min, 1e-15);
   // Yaw turns towards the heading with at most max_turn_per_step per step.
   const w::Schedule<double> turn = w::build_schedule(fx.st, fx.g, 300000, fx.left, fx.right, 1.0);
   EXPECT_NEAR(turn.step[1].yaw, fx.left.yaw + 0.3, 1e-15);

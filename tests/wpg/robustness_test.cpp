@@ -93,9 +93,10 @@ TEST(WpgRobustness, BadReferenceKeepsPlan) {
   expect_plan_kept(w::Mode::kStandard, in, w::WpgStatus::kInvalidReference);
 }
 
-TEST(WpgRobustness, InfeasibleMpcKeepsPlan) {
-  // A sudden 150 N pull while standing: the CoM would have to move back, which needs the ZMP
-  // ahead of c + beta f (eq. 7), outside the sole: no ZMP trajectory exists without a step.
+TEST(WpgRobustness, InfeasibleMpcPublishesARelaxedStopFromTheCurrentState) {
+  // A sudden 150 N pull while standing: at rest, eq. 7 puts the ZMP beta f = c^z f / (m g)
+  // = 0.196 m ahead of the CoM, beyond the 0.08 m box: no trajectory keeps it inside (the MPC
+  // says infeasible) and no stop does either, so the recovery relaxes the ZMP bounds.
   w::Settings<double> st = w::Settings<double>::for_mode(w::Mode::kLeader);
   st.walk = false;
   ASSERT_EQ(gen_a().init(st, kLeft, kRight, 0), w::WpgStatus::kOk);
@@ -105,14 +106,28 @@ TEST(WpgRobustness, InfeasibleMpcKeepsPlan) {
   const std::uint32_t seq = gen_a().current_plan().sequence;
   w::WpgInput<double> in = input(100000, V3(150, 0, 0));
   in.velocity_ref.setZero();
-  EXPECT_EQ(gen_a().plan(in), w::WpgStatus::kInfeasible);
-  EXPECT_EQ(gen_a().current_plan().sequence, seq);
+  ASSERT_GT(0.8 * 150 / (62.4 * 9.81), 0.1 - 0.02);
+  EXPECT_EQ(gen_a().plan(in), w::WpgStatus::kRecoveryRelaxed);
+  EXPECT_EQ(gen_a().info().mpc_status, w::WpgStatus::kInfeasible);
+  EXPECT_TRUE(gen_a().degraded());
+  EXPECT_EQ(gen_a().current_plan().sequence, seq + 1);
+  // Starts exactly where the reference was (no jump), in double support, and comes to rest.
   w::WpgReference<double> after;
-  EXPECT_EQ(gen_a().sample(100000, after), w::WpgStatus::kInfeasible);
+  EXPECT_EQ(gen_a().sample(100000, after), w::WpgStatus::kRecoveryRelaxed);
   EXPECT_EQ(after.com_pos, before.com_pos);
+  EXPECT_EQ(after.com_vel, before.com_vel);
+  EXPECT_EQ(after.phase, w::SupportPhase::kDoubleSupport);
+  double vmax = 0;
+  for (std::int64_t t = 100000; t <= 100000 + 16 * w::kSamplePeriodUs; t += w::kTickUs) {
+    gen_a().sample(t, after);
+    EXPECT_EQ(after.phase, w::SupportPhase::kDoubleSupport);
+    vmax = std::max(vmax, after.com_vel.norm());
+  }
+  EXPECT_LT(vmax, 0.5);
   // Horizon used up with no new plan: the reference holds still and says so.
   EXPECT_EQ(gen_a().sample(100000 + 16 * w::kSamplePeriodUs, after), w::WpgStatus::kPlanExhausted);
   EXPECT_EQ(after.com_vel.norm(), 0.0);
+  EXPECT_EQ(after.phase, w::SupportPhase::kDoubleSupport);
 }
 
 TEST(WpgRobustness, InvalidSettingsRefused) {

@@ -84,7 +84,9 @@ TEST(WpgWalk, StandardWalkKeepsZmpInsideAndTracksVelocity) {
       EXPECT_GE(side * ly, sc.settings.step_y_min - 1e-9);
       EXPECT_LE(side * ly, sc.settings.step_y_max + 1e-9);
       static bool last_left = false;
-      if (steps > 1) EXPECT_NE(last_left, left_moved) << "feet must alternate";
+      if (steps > 1) {
+        EXPECT_NE(last_left, left_moved) << "feet must alternate";
+      }
       last_left = left_moved;
     }
     EXPECT_EQ(steps, 24);  // (20 s - 0.8 s) / 0.8 s landings
@@ -230,30 +232,43 @@ TEST(WpgWalk, UnconstrainedWrenchIsNotUsed) {
   }
 }
 
-TEST(WpgWalk, StanceWidthIsTheNarrowestBoundUnlessTheLateralRegulariserHoldsIt) {
-  // The spec's objective (eq. 19) has no footstep term: the ZMP and sway costs grow with the
-  // stance width, so the feet settle at step_y_min (0.16 m; the first swing foot, the right one,
-  // moves in by 3 cm). w_footstep_lateral pulls the lateral step to foot_separation instead.
-  double sep[2], v[2];
-  for (int variant = 0; variant < 2; ++variant) {
+TEST(WpgWalk, DefaultGaitHoldsNominalStanceAndSwingsSymmetrically) {
+  // The MPC's ZMP and sway costs grow with the stance width, so the stance settles on the
+  // step_y_min bound (docs/wpg.md); the default bound (0.185 m) keeps it within 5 mm of the
+  // nominal 0.19 m. Symmetric stance => the CoM sways equally to both sides of the feet midpoint.
+  for (w::Mode mode : {w::Mode::kStandard, w::Mode::kLeader, w::Mode::kFollower}) {
     wt::WalkScenario sc;
-    sc.settings = w::Settings<double>::for_mode(w::Mode::kFollower);
-    if (variant == 1) sc.settings.w_footstep_lateral = 1000.0;
+    sc.settings = w::Settings<double>::for_mode(mode);
     sc.duration_s = 16.0;
-    sc.velocity.setZero();
-    sc.wrench = [](double, Eigen::Vector3d& f, Eigen::Vector3d&) { f = Eigen::Vector3d(20.0, 0, 0); };
+    sc.velocity = Eigen::Vector2d(mode == w::Mode::kFollower ? 0.0 : 0.1, 0.0);
+    if (mode == w::Mode::kFollower) {
+      sc.wrench = [](double, Eigen::Vector3d& f, Eigen::Vector3d&) { f = Eigen::Vector3d(20.0, 0, 0); };
+    }
     const wt::WalkLog log = wt::run_walk(sc, generator());
     ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
     for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
-    const auto& last = log.samples.back().ref;
-    sep[variant] = last.left_foot.y - last.right_foot.y;
-    v[variant] = mean_velocity(log, 6.0, 16.0);
-    EXPECT_NEAR(v[variant], 20.0 / 200.0, 0.1 * 0.1);  // f/B either way
-    const Margins mg = margins(log);
-    EXPECT_GE(mg.at_mpc_samples, -1e-9);
-    std::printf("w_footstep_lateral %s: stance %.4f m, v %.4f m/s\n", variant ? "1000" : "0", sep[variant], v[variant]);
+    double sep_min = 1, sep_max = 0, lo = 1, hi = -1;
+    for (const auto& s : log.samples) {
+      const auto& r = s.ref;
+      if (r.stamp_us < 4000000) continue;  // after the first steps
+      // Separation of the soles in the frame of the left foot (both on the ground in DS).
+      if (r.phase == w::SupportPhase::kDoubleSupport) {
+        const double c = std::cos(r.left_foot.yaw), sn = std::sin(r.left_foot.yaw);
+        const double dy = -sn * (r.left_foot.x - r.right_foot.x) + c * (r.left_foot.y - r.right_foot.y);
+        sep_min = std::min(sep_min, dy);
+        sep_max = std::max(sep_max, dy);
+      }
+      const double mid = (r.left_foot.y + r.right_foot.y) / 2;
+      lo = std::min(lo, r.com_pos.y() - mid);
+      hi = std::max(hi, r.com_pos.y() - mid);
+    }
+    const double nominal = sc.settings.foot_separation;
+    EXPECT_NEAR(sep_min, nominal, 5.5e-3) << w::to_string(mode);
+    EXPECT_NEAR(sep_max, nominal, 5.5e-3) << w::to_string(mode);
+    // Sway symmetric to 2 mm (it was +0.05 / -0.02 m with the 3 cm inward right foot).
+    EXPECT_NEAR(hi, -lo, 2e-3) << w::to_string(mode);
+    EXPECT_GT(hi, 0.01) << w::to_string(mode);  // and there is a sway to compare
+    std::printf("%s: stance %.4f..%.4f m, CoM sway %+.4f / %+.4f m about the feet midpoint\n", w::to_string(mode),
+                sep_min, sep_max, lo, hi);
   }
-  const w::Settings<double> d = w::Settings<double>::for_mode(w::Mode::kFollower);
-  EXPECT_NEAR(sep[0], d.step_y_min, 1e-6);
-  EXPECT_NEAR(sep[1], d.foot_separation, 5e-3);
 }

@@ -9,24 +9,29 @@ namespace cocarry::wpg::tools {
 namespace {
 
 /// Signed margin of point p inside the sole box (minus margins) of foot f.
-double box_margin(const Settings<double>& st, const FootPose<double>& f, const Eigen::Vector2d& p) {
+double box_margin(const Settings<double>& st, const FootPose<double>& f, const Eigen::Vector2d& p, bool shrink) {
   const double c = std::cos(f.yaw), s = std::sin(f.yaw);
   const Eigen::Vector2d d = p - Eigen::Vector2d(f.x, f.y);
   const double lx = c * d.x() + s * d.y(), ly = -s * d.x() + c * d.y();
-  const double hx = st.sole_length / 2 - st.margin_x, hy = st.sole_width / 2 - st.margin_y;
+  const double hx = st.sole_length / 2 - (shrink ? st.margin_x : 0.0), hy = st.sole_width / 2 - (shrink ? st.margin_y : 0.0);
   return std::min(hx - std::abs(lx), hy - std::abs(ly));
 }
 
 }  // namespace
 
 double zmp_margin(const Settings<double>& st, const WpgReference<double>& r) {
-  const Eigen::Vector2d z = r.zmp;
-  if (r.phase == SupportPhase::kLeftSingleSupport) return box_margin(st, r.left_foot, z);
-  if (r.phase == SupportPhase::kRightSingleSupport) return box_margin(st, r.right_foot, z);
+  return support_margin(st, r, r.zmp, true);
+}
+
+double support_margin(const Settings<double>& st, const WpgReference<double>& r, const Eigen::Vector2d& z,
+                      bool shrink) {
+  if (r.phase == SupportPhase::kLeftSingleSupport) return box_margin(st, r.left_foot, z, shrink);
+  if (r.phase == SupportPhase::kRightSingleSupport) return box_margin(st, r.right_foot, z, shrink);
   // Double support: the convex hull of both soles, each shrunk by the security margins.
   Eigen::Vector2d pts[8];
   int np = 0;
-  const double hx = st.sole_length / 2 - st.margin_x, hy = st.sole_width / 2 - st.margin_y;
+  const double hx = st.sole_length / 2 - (shrink ? st.margin_x : 0.0);
+  const double hy = st.sole_width / 2 - (shrink ? st.margin_y : 0.0);
   for (const FootPose<double>* f : {&r.left_foot, &r.right_foot}) {
     const double c = std::cos(f->yaw), s = std::sin(f->yaw);
     for (int sx = -1; sx <= 1; sx += 2) {
@@ -65,7 +70,8 @@ double zmp_margin(const Settings<double>& st, const WpgReference<double>& r) {
 
 WalkLog run_walk(const WalkScenario& sc, Wpg<double>& wpg) {
   WalkLog log;
-  log.init_status = wpg.init(sc.settings, sc.left, sc.right, 0);
+  log.init_status = sc.has_initial_com ? wpg.init(sc.settings, sc.left, sc.right, 0, sc.initial_com)
+                                       : wpg.init(sc.settings, sc.left, sc.right, 0);
   if (log.init_status != WpgStatus::kOk) return log;
   const std::int64_t end_us = static_cast<std::int64_t>(std::llround(sc.duration_s * 1e6));
   log.samples.reserve(static_cast<std::size_t>(end_us / kTickUs + 1));
@@ -84,10 +90,15 @@ WalkLog run_walk(const WalkScenario& sc, Wpg<double>& wpg) {
       in.torque = n;
       in.velocity_ref = sc.velocity_fn ? sc.velocity_fn(ts) : sc.velocity;
       in.heading_ref = sc.heading;
+      PlanLog pl;
+      WpgCommand<double> cmd;
+      if (sc.command && sc.command(ts, cmd)) {
+        pl.requested = true;
+        pl.request_status = wpg.request(cmd);
+      }
       const auto t0 = std::chrono::steady_clock::now();
       const WpgStatus st = wpg.plan(in);
       const auto t1 = std::chrono::steady_clock::now();
-      PlanLog pl;
       pl.t = ts;
       pl.status = st;
       pl.iterations = wpg.info().qp_iterations;
@@ -103,6 +114,11 @@ WalkLog run_walk(const WalkScenario& sc, Wpg<double>& wpg) {
     s.force = f;
     s.torque = n;
     s.zmp_margin = zmp_margin(sc.settings, ref);
+    const Settings<double>& cur = wpg.settings();
+    s.zmp_applied = zmp_eq7<double>(ref.com_pos.head<2>(), ref.com_acc.head<2>(), f, n, cur.mass, cur.com_height,
+                                    cur.gravity);
+    s.zmp_margin_applied = support_margin(sc.settings, ref, s.zmp_applied, true);
+    s.sole_margin_applied = support_margin(sc.settings, ref, s.zmp_applied, false);
     log.samples.push_back(s);
   }
   return log;
