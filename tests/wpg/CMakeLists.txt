@@ -24,3 +24,8 @@ cocarry_add_test(wpg_scalar_predictor_test
 cocarry_add_test(wpg_phase_reuse_test
   SOURCES phase_reuse_test.cpp
   DEPS cocarry_wpg)
+if(TARGET cocarry-wpg)
+  cocarry_add_test(wpg_cli_test SOURCES cli_test.cpp LABELS host)
+  add_dependencies(wpg_cli_test cocarry-wpg)
+  target_compile_definitions(wpg_cli_test PRIVATE COCARRY_WPG_CLI="$<TARGET_FILE:cocarry-wpg>")
+endif()

@@ -4,7 +4,11 @@
 // Defaults reproduce the spec's experiments: the force builds up over --ramp (4 s), and a
 // standing leader tracks its reference with damping only (K = 0, Fig. 6: the CoM must lean
 // against the pull, which a stiffness back to the start position would resist).
+// Exit status: 0 every plan ok; 1 init or output failure; 2 bad arguments (with a message);
+// 3 the run finished but some plan was not ok (recovery, infeasible, ...: see status_counts).
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -33,6 +37,58 @@ int usage() {
 
 w::Wpg<double> g_wpg;  // static storage (about 10 MB: 16 QP slots of n = 102)
 
+constexpr double kMaxDurationS = 600.0;  ///< the log holds every 5 ms sample in memory (~60 MB per 10 min)
+
+/// Whole-string finite number, else false (and a message naming the option).
+bool parse_number(const char* opt, const char* text, double& out) {
+  if (text == nullptr) {
+    std::fprintf(stderr, "cocarry-wpg: %s needs a value\n", opt);
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    std::fprintf(stderr, "cocarry-wpg: %s: '%s' is not a finite number\n", opt, text);
+    return false;
+  }
+  out = v;
+  return true;
+}
+
+/// "fx,fy,fz": three finite numbers, nothing else.
+bool parse_force(const char* text, double& fx, double& fy, double& fz) {
+  if (text == nullptr) {
+    std::fprintf(stderr, "cocarry-wpg: --force needs fx,fy,fz\n");
+    return false;
+  }
+  double v[3];
+  const char* p = text;
+  for (int i = 0; i < 3; ++i) {
+    char* end = nullptr;
+    errno = 0;
+    v[i] = std::strtod(p, &end);
+    const char want = i < 2 ? ',' : '\0';
+    if (end == p || *end != want || errno == ERANGE || !std::isfinite(v[i])) {
+      std::fprintf(stderr, "cocarry-wpg: --force: '%s' is not three finite numbers fx,fy,fz\n", text);
+      return false;
+    }
+    p = end + 1;
+  }
+  fx = v[0];
+  fy = v[1];
+  fz = v[2];
+  return true;
+}
+
+/// JSON number, or null when not finite (JSON has no nan / inf).
+std::string json_number(double v, const char* fmt = "%.6f") {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -55,26 +111,27 @@ int main(int argc, char** argv) {
       if (!v) return usage();
       mode_s = v;
     } else if (a == "--force") {
-      const char* v = next();
-      if (!v || std::sscanf(v, "%lf,%lf,%lf", &fx, &fy, &fz) != 3) return usage();
+      if (!parse_force(next(), fx, fy, fz)) return usage();
     } else if (a == "--velocity") {
-      const char* v = next();
-      if (!v) return usage();
-      vx = std::atof(v);
+      if (!parse_number("--velocity", next(), vx)) return usage();
     } else if (a == "--duration") {
-      const char* v = next();
-      if (!v) return usage();
-      duration = std::atof(v);
+      if (!parse_number("--duration", next(), duration)) return usage();
+      if (!(duration > 0 && duration <= kMaxDurationS)) {
+        std::fprintf(stderr, "cocarry-wpg: --duration must be in (0, %.0f] s\n", kMaxDurationS);
+        return usage();
+      }
     } else if (a == "--ramp") {
-      const char* v = next();
-      if (!v) return usage();
-      ramp_s = std::atof(v);
-      if (!(ramp_s >= 0)) return usage();
+      if (!parse_number("--ramp", next(), ramp_s)) return usage();
+      if (!(ramp_s >= 0)) {
+        std::fprintf(stderr, "cocarry-wpg: --ramp must be >= 0\n");
+        return usage();
+      }
     } else if (a == "--stiffness") {
-      const char* v = next();
-      if (!v) return usage();
-      stiffness = std::atof(v);
-      if (!(stiffness >= 0)) return usage();
+      if (!parse_number("--stiffness", next(), stiffness)) return usage();
+      if (!(stiffness >= 0)) {
+        std::fprintf(stderr, "cocarry-wpg: --stiffness must be >= 0\n");
+        return usage();
+      }
     } else if (a == "--stand") {
       stand = true;
     } else if (a == "--out") {
@@ -82,6 +139,7 @@ int main(int argc, char** argv) {
       if (!v) return usage();
       out = v;
     } else {
+      std::fprintf(stderr, "cocarry-wpg: unknown argument '%s'\n", a.c_str());
       return usage();
     }
   }
@@ -89,9 +147,29 @@ int main(int argc, char** argv) {
                                           {"leader", w::Mode::kLeader},
                                           {"leader_wrench", w::Mode::kLeaderWithWrench},
                                           {"follower", w::Mode::kFollower}};
-  if (!modes.count(mode_s) || out.empty() || !(duration > 0)) return usage();
+  if (!modes.count(mode_s)) {
+    std::fprintf(stderr, "cocarry-wpg: --mode must be standard, leader, leader_wrench or follower\n");
+    return usage();
+  }
+  if (out.empty()) {
+    std::fprintf(stderr, "cocarry-wpg: --out DIR is required\n");
+    return usage();
+  }
+  // The same limits the generator applies (Settings: max_velocity, max_force), checked up front.
+  const w::Settings<double> limits{};
+  if (std::abs(vx) > limits.max_velocity) {
+    std::fprintf(stderr, "cocarry-wpg: |--velocity| must be <= %.2f m/s\n", limits.max_velocity);
+    return usage();
+  }
+  if (std::abs(fx) > limits.max_force || std::abs(fy) > limits.max_force || std::abs(fz) > limits.max_force) {
+    std::fprintf(stderr, "cocarry-wpg: each --force component must be within +-%.0f N\n", limits.max_force);
+    return usage();
+  }
   const w::Mode mode = modes[mode_s];
-  ::mkdir(out.c_str(), 0755);
+  if (::mkdir(out.c_str(), 0755) != 0 && errno != EEXIST) {
+    std::fprintf(stderr, "cannot create %s\n", out.c_str());
+    return 1;
+  }
 
   wt::WalkScenario sc;
   sc.settings = w::Settings<double>::for_mode(mode);
@@ -123,18 +201,18 @@ int main(int argc, char** argv) {
   std::fprintf(csv,
                "t,com_x,com_y,com_z,vel_x,vel_y,acc_x,acc_y,zmp_x,zmp_y,zmp_margin,phase,left_x,left_y,left_yaw,"
                "right_x,right_y,right_yaw,next_foot,next_x,next_y,swing_x,swing_y,swing_z,force_x,force_y,force_z,"
-               "status\n");
+               "status,zmp_margin_applied\n");
   for (const auto& s : log.samples) {
     const auto& r = s.ref;
     const bool has_next = r.next_step_count > 0;
     std::fprintf(csv, "%.3f,%.6f,%.6f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%s,%.6f,%.6f,%.4f,%.6f,%.6f,%.4f,%s,%.6f,%.6f,"
-                 "%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%s\n",
+                 "%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%s,%.6f\n",
                  static_cast<double>(r.stamp_us) * 1e-6, r.com_pos.x(), r.com_pos.y(), r.com_pos.z(), r.com_vel.x(),
                  r.com_vel.y(), r.com_acc.x(), r.com_acc.y(), r.zmp.x(), r.zmp.y(), s.zmp_margin, w::to_string(r.phase),
                  r.left_foot.x, r.left_foot.y, r.left_foot.yaw, r.right_foot.x, r.right_foot.y, r.right_foot.yaw,
                  has_next ? w::to_string(r.next_steps[0].foot) : "none", has_next ? r.next_steps[0].pose.x : 0.0,
                  has_next ? r.next_steps[0].pose.y : 0.0, r.swing.pos.x(), r.swing.pos.y(), r.swing.pos.z(),
-                 s.force.x(), s.force.y(), s.force.z(), w::to_string(r.plan_status));
+                 s.force.x(), s.force.y(), s.force.z(), w::to_string(r.plan_status), s.zmp_margin_applied);
   }
   std::fclose(csv);
 
@@ -142,12 +220,17 @@ int main(int argc, char** argv) {
   const auto& first = log.samples.front().ref;
   const auto& last = log.samples.back().ref;
   const double mean_v = (last.com_pos.x() - first.com_pos.x()) / duration;
-  double min_margin = 1e9;
-  for (const auto& s : log.samples) min_margin = std::min(min_margin, s.zmp_margin);
+  double min_margin = 1e9, min_margin_applied = 1e9, min_sole_margin = 1e9;
+  for (const auto& s : log.samples) {
+    min_margin = std::min(min_margin, s.zmp_margin);
+    min_margin_applied = std::min(min_margin_applied, s.zmp_margin_applied);
+    min_sole_margin = std::min(min_sole_margin, s.sole_margin_applied);
+  }
   std::map<std::string, int> counts;
   std::vector<double> micros;
-  int max_it = 0;
+  int max_it = 0, not_ok = 0;
   for (const auto& p : log.plans) {
+    not_ok += p.status != w::WpgStatus::kOk;
     counts[w::to_string(p.status)]++;
     micros.push_back(p.micros);
     max_it = std::max(max_it, p.iterations);
@@ -158,18 +241,26 @@ int main(int argc, char** argv) {
   std::fprintf(js, "{\n  \"mode\": \"%s\",\n  \"duration_s\": %.3f,\n  \"force\": [%.3f, %.3f, %.3f],\n", mode_s.c_str(),
                duration, fx, fy, fz);
   std::fprintf(js, "  \"ramp_s\": %.3f,\n  \"lead_stiffness\": %.4f,\n", ramp_s, sc.settings.lead_stiffness[0]);
-  std::fprintf(js, "  \"velocity_ref\": %.4f,\n  \"mean_velocity\": %.6f,\n  \"min_zmp_margin\": %.6f,\n",
-               sc.velocity.x(), mean_v, min_margin);
-  std::fprintf(js, "  \"final_com\": [%.6f, %.6f],\n  \"status_counts\": {", last.com_pos.x(), last.com_pos.y());
+  std::fprintf(js, "  \"velocity_ref\": %.4f,\n  \"mean_velocity\": %s,\n  \"min_zmp_margin\": %s,\n",
+               sc.velocity.x(), json_number(mean_v).c_str(), json_number(min_margin).c_str());
+  std::fprintf(js, "  \"min_zmp_margin_applied\": %s,\n  \"min_sole_margin_applied\": %s,\n",
+               json_number(min_margin_applied).c_str(), json_number(min_sole_margin).c_str());
+  std::fprintf(js, "  \"final_com\": [%s, %s],\n  \"status_counts\": {", json_number(last.com_pos.x()).c_str(),
+               json_number(last.com_pos.y()).c_str());
   bool firstc = true;
   for (const auto& kv : counts) {
     std::fprintf(js, "%s\"%s\": %d", firstc ? "" : ", ", kv.first.c_str(), kv.second);
     firstc = false;
   }
-  std::fprintf(js, "},\n  \"plans\": %zu,\n  \"max_qp_iterations\": %d,\n", log.plans.size(), max_it);
+  std::fprintf(js, "},\n  \"plans\": %zu,\n  \"plans_not_ok\": %d,\n  \"max_qp_iterations\": %d,\n",
+               log.plans.size(), not_ok, max_it);
   std::fprintf(js, "  \"tick_us\": {\"median\": %.2f, \"p99\": %.2f, \"max\": %.2f}\n}\n", percentile(micros, 0.5),
                percentile(micros, 0.99), micros.empty() ? 0.0 : *std::max_element(micros.begin(), micros.end()));
   std::fclose(js);
   std::printf("wrote %s and %s\n", csv_path.c_str(), json_path.c_str());
+  if (not_ok > 0) {
+    std::fprintf(stderr, "cocarry-wpg: %d of %zu plans were not ok (see status_counts)\n", not_ok, log.plans.size());
+    return 3;
+  }
   return 0;
 }
