@@ -279,8 +279,9 @@ void Wpg<S, kMaxN>::apply_command_at_double_support(std::int64_t now_us, const A
   if (phase_at(timing_, now_us).kind == PhaseKind::kSingleSupport) return;
   if (target_.mode != st_.mode) switch_mode(target_.mode, x0);
   const bool walking = timing_.steps_after(now_us);
-  if (target_.walk && !walking) {
-    // Start (also after a recovery stop): stand initial_double_support_us, then step.
+  if (target_.walk && !walking && !degraded_) {
+    // Start (also after a recovery stop, once a regular standing plan succeeded again):
+    // stand initial_double_support_us, then step.
     timing_.first_step = landings_until(timing_, now_us);
     timing_.walk_start_us = now_us + st_.initial_double_support_us;
     timing_.last_step = kNoLastStep;
@@ -314,7 +315,7 @@ void Wpg<S, kMaxN>::apply_command_at_double_support(std::int64_t now_us, const A
 template <typename S, int kMaxN>
 bool Wpg<S, kMaxN>::solve_into(PhaseSlot& ps, const Schedule<S>& sc, const AxisState<S> (&x0)[2],
                                const TrackingReference<S>& ref, bool allow_reuse) {
-  const MatrixInputs<S> inputs = MatrixInputs<S>::of(cd_, sc);
+  const MatrixInputs<S> inputs = MatrixInputs<S>::of(cd_, sc, ref.track_yaw);
   const bool reuse = allow_reuse && st_.reuse_factorisations && ps.valid && ps.inputs == inputs;
   // Cannot fail: init() and request() checked the mode's n against the capacity.
   (void)assemble_mpc(st_, cd_, sc, pred_, x0, ref, ps.qp, reuse ? Assembly::kVectorsOnly : Assembly::kAll);
@@ -430,6 +431,7 @@ WpgStatus Wpg<S, kMaxN>::plan(const WpgInput<S>& in) {
   TrackingReference<S> ref;
   ref.velocity = velocity;
   ref.anchor = anchor_;
+  ref.track_yaw = commanded_ ? heading_ : S(0);  // WpgInput's velocity is world-frame: world axes
   const S T = seconds<S>(kSamplePeriodUs);
   for (int k = 0; k < kHorizon; ++k) ref.position[k] = lead_ref_ + velocity * (T * static_cast<S>(k + 1));
 

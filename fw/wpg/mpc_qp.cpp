@@ -1,5 +1,7 @@
 #include "fw/wpg/mpc_qp.hpp"
 
+#include <cmath>
+
 namespace cocarry::wpg {
 
 namespace {
@@ -66,9 +68,10 @@ bool assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
   for (int k = 0; k < kHorizon; ++k) {
     const SparseRow<S> ex = cd.zmp_relative_row(k, 0, x0, sc, wrench, lay.wrench);
     const SparseRow<S> ey = cd.zmp_relative_row(k, 1, x0, sc, wrench, lay.wrench);
-    // w3 ||z~||^2 (eq. 12).
-    accumulate(ex, st.w_zmp, matrices, qp);
-    accumulate(ey, st.w_zmp, matrices, qp);
+    // w3 ||z~||^2 (eq. 12); a relaxed recovery centres the unconstrained ZMP much harder.
+    const S wz = ref.zmp_free ? st.w_zmp_relaxed : st.w_zmp;
+    accumulate(ex, wz, matrices, qp);
+    accumulate(ey, wz, matrices, qp);
     // eq. 14 in the local frame of the support foot.
     const Eigen::Matrix<S, 2, 2> R = rot2(sc.sample[k].yaw);
     const SampleFrame<S>& fr = sc.sample[k];
@@ -85,34 +88,48 @@ bool assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
         qp.set_row_range(row, fr.lo(a) - c, fr.hi(a) - c);
       }
     }
-    // w1 tracking term.
+    // w1 tracking term, split along the walking direction (the lateral factor acts across it).
+    SparseRow<S> r[2];
     for (int axis = 0; axis < 2; ++axis) {
-      SparseRow<S> r;
       if (ref.stop) {
         accumulate(com_combination(cd, k, axis, x0[axis], S(0), S(1), S(0)), st.w_stop, matrices, qp);
         continue;
       }
       switch (st.mode) {
         case Mode::kStandard:
-          r = com_combination(cd, k, axis, x0[axis], S(0), S(1), S(0));
-          r.constant -= ref.velocity(axis);
+          r[axis] = com_combination(cd, k, axis, x0[axis], S(0), S(1), S(0));
+          r[axis].constant -= ref.velocity(axis);
           break;
         case Mode::kLeader:
         case Mode::kLeaderWithWrench: {
           const S B = st.lead_damping[axis], K = st.lead_stiffness[axis];
-          r = com_combination(cd, k, axis, x0[axis], -K, -B, S(-1));
-          r.constant += B * ref.velocity(axis) + K * ref.position[k](axis);
+          r[axis] = com_combination(cd, k, axis, x0[axis], -K, -B, S(-1));
+          r[axis].constant += B * ref.velocity(axis) + K * ref.position[k](axis);
           break;
         }
         case Mode::kFollower: {
           const S im = S(1) / st.mass;
-          r = com_combination(cd, k, axis, x0[axis], st.imp_stiffness[axis] * im, st.imp_damping[axis] * im,
-                              st.imp_mass[axis] * im);
-          r.constant -= (st.imp_stiffness[axis] * ref.anchor(axis) + pred.force[k](axis)) * im;
+          r[axis] = com_combination(cd, k, axis, x0[axis], st.imp_stiffness[axis] * im, st.imp_damping[axis] * im,
+                                    st.imp_mass[axis] * im);
+          r[axis].constant -= (st.imp_stiffness[axis] * ref.anchor(axis) + pred.force[k](axis)) * im;
           break;
         }
       }
-      accumulate(r, axis == 0 ? st.w_track : st.w_track * st.w_track_lateral, matrices, qp);
+    }
+    if (ref.stop) continue;
+    const S w_lat = st.w_track * st.w_track_lateral;
+    if (ref.track_yaw == S(0)) {
+      accumulate(r[0], st.w_track, matrices, qp);
+      accumulate(r[1], w_lat, matrices, qp);
+    } else {
+      const S c = std::cos(ref.track_yaw), sn = std::sin(ref.track_yaw);
+      SparseRow<S> fwd = r[0], lat = r[0];
+      fwd.scale(c);
+      fwd.append_scaled(r[1], sn);
+      lat.scale(-sn);
+      lat.append_scaled(r[1], c);
+      accumulate(fwd, st.w_track, matrices, qp);
+      accumulate(lat, w_lat, matrices, qp);
     }
   }
 

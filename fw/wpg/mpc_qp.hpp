@@ -36,6 +36,8 @@ struct TrackingReference {
   /// Relaxed recovery: the ZMP rows (eq. 14) are left free; only the w3 term keeps the ZMP near
   /// its support (always feasible).
   bool zmp_free{false};
+  /// Walking direction [rad]: w1 acts along it, w1 * w_track_lateral across it (0: world x, y).
+  S track_yaw{0};
 };
 
 /// Everything H and C depend on besides the Settings (fixed after init): the eq. 7 coefficients
@@ -48,9 +50,11 @@ struct MatrixInputs {
   std::int8_t footstep[kHorizon]{};
   S sample_yaw[kHorizon]{};
   S step_yaw[kMaxFootsteps + 1]{};  ///< [0]: footstep 0 (known), then the planned yaws
+  S track_yaw{0};                   ///< TrackingReference::track_yaw (rotates the w1 rows)
 
-  static MatrixInputs of(const Condensing<S>& cd, const Schedule<S>& sc) {
+  static MatrixInputs of(const Condensing<S>& cd, const Schedule<S>& sc, S track_yaw = S(0)) {
     MatrixInputs m;
+    m.track_yaw = track_yaw;
     for (int k = 0; k < kHorizon; ++k) {
       m.coef[k] = cd.coefficients(k);
       m.footstep[k] = sc.sample[k].footstep;
@@ -70,7 +74,7 @@ struct MatrixInputs {
     for (int j = 0; j <= kMaxFootsteps; ++j) {
       if (step_yaw[j] != o.step_yaw[j]) return false;
     }
-    return true;
+    return track_yaw == o.track_yaw;
   }
 };
 

@@ -90,6 +90,9 @@ struct Settings {
 
   S max_jerk{S(50)};        ///< |CoM jerk| bound [m/s^3] (simple bounds on u~)
   S w_stop{S(10)};          ///< recovery plans: weight of ||c_dot||^2, both axes (come to rest)
+  /// Relaxed recovery (ZMP bounds dropped): w3 instead of w_zmp, so that the ZMP, and with it
+  /// the CoM, returns to the support centre where a regular plan is feasible again.
+  S w_zmp_relaxed{S(1000)};
 
   /// Reuse H, C and their factorisation from the gait-phase slot when their inputs are equal
   /// (config.hpp kPhaseWorkspaces). false: assemble everything and refactorise every tick (the
@@ -169,7 +172,7 @@ struct Settings {
       if (imp_mass[a] + imp_damping[a] + imp_stiffness[a] <= S(0)) return false;
       if (!nonneg(lead_damping[a]) || !nonneg(lead_stiffness[a])) return false;
     }
-    if (!pos(max_jerk) || !pos(w_stop)) return false;
+    if (!pos(max_jerk) || !pos(w_stop) || !pos(w_zmp_relaxed)) return false;
     if (!nonneg(wrench_force_max) || !nonneg(wrench_torque_max)) return false;
     if (!pos(max_force) || !pos(max_torque) || !pos(min_normal_force) || !pos(max_velocity)) return false;
     return true;

@@ -159,3 +159,33 @@ TEST(WpgRobustness, TickAllocatesNothing) {
     EXPECT_EQ(gen_a().last_status(), w::WpgStatus::kOk);
   }
 }
+
+TEST(WpgRobustness, RecoveryStopsAndModeSwitchesAllocateNothing) {
+  ASSERT_TRUE(cocarry::testing::interposer_active());
+  const w::Settings<double> st = w::Settings<double>::for_mode(w::Mode::kLeader);
+  w::WpgReference<double> ref;
+  w::WpgCommand<double> c;
+  c.mode = w::Mode::kFollower;
+  c.walk = true;
+  cocarry::testing::NoAllocScope guard;
+  ASSERT_EQ(gen_a().init(st, kLeft, kRight, 0), w::WpgStatus::kOk);
+  int recoveries = 0, switches = 0;
+  for (std::int64_t t = 0; t <= 6000000; t += w::kTickUs) {
+    if (t == 1100000) gen_a().request(c);  // switch at the 1.6 s double support
+    if (t == 3000000) {
+      c.walk = false;  // stop at the next double support
+      gen_a().request(c);
+    }
+    if (t % w::kSamplePeriodUs == 0) {
+      // A sudden 200 N pull from 2.0 to 2.5 s: recovery plans.
+      const w::WpgStatus s = gen_a().plan(input(t, V3(t >= 2000000 && t < 2500000 ? 200 : 0, 0, 0)));
+      recoveries += s == w::WpgStatus::kRecoveryStop || s == w::WpgStatus::kRecoveryRelaxed;
+      switches += gen_a().info().mode_switched;
+    }
+    gen_a().sample(t, ref);
+  }
+  const std::uint64_t n = guard.allocations();
+  EXPECT_EQ(n, 0u);
+  EXPECT_GT(recoveries, 0);
+  EXPECT_EQ(switches, 1);
+}

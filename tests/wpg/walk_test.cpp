@@ -272,3 +272,64 @@ TEST(WpgWalk, DefaultGaitHoldsNominalStanceAndSwingsSymmetrically) {
                 sep_min, sep_max, lo, hi);
   }
 }
+
+TEST(WpgWalk, FollowerWalksSidewaysUnderALateralPushUpToTheStepReach) {
+  // Eq. 17 asks c_dot_y = f_y / B = 35 / 200 = 0.175 m/s. Sideways, a gait cycle (two 0.8 s steps)
+  // moves each foot by at most step_y_max - step_y_min (eq. 15: the leading foot opens to
+  // step_y_max, the other closes to step_y_min): 0.075 m per 1.6 s = 0.047 m/s, the most any
+  // plan can do. The follower must reach that limit (it moved at 3 mm/s with the former 0.01
+  // lateral weight), in both directions.
+  for (const double fy : {35.0, -35.0}) {
+    wt::WalkScenario sc;
+    sc.settings = w::Settings<double>::for_mode(w::Mode::kFollower);
+    sc.duration_s = 20.0;
+    sc.velocity.setZero();
+    sc.wrench = [fy](double, Eigen::Vector3d& f, Eigen::Vector3d&) { f = Eigen::Vector3d(0, fy, 0); };
+    const wt::WalkLog log = wt::run_walk(sc, generator());
+    ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
+    for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
+    const double period = 1e-6 * static_cast<double>(sc.settings.single_support_us + sc.settings.double_support_us);
+    const double reach = (sc.settings.step_y_max - sc.settings.step_y_min) / (2 * period);
+    const double f_over_b = fy / sc.settings.imp_damping[1];
+    ASSERT_GT(std::abs(f_over_b), reach);  // the push asks for more than the steps allow
+    // Whole gait cycles after the start-up: 4.0 .. 19.99 s.
+    const auto& a = log.samples[static_cast<std::size_t>(4.0 / 0.005)].ref;
+    const auto& b = log.samples[static_cast<std::size_t>(20.0 / 0.005)].ref;
+    const double vy = (b.com_pos.y() - a.com_pos.y()) / 16.0;
+    EXPECT_NEAR(vy, std::copysign(reach, fy), 0.05 * reach);
+    const double vx = (b.com_pos.x() - a.com_pos.x()) / 16.0;
+    EXPECT_LT(std::abs(vx), 1e-3);
+    std::printf("lateral push %.0f N: v_y %.4f m/s (f/B %.3f, step reach %.4f)\n", fy, vy, f_over_b, reach);
+  }
+}
+
+TEST(WpgWalk, ZmpKeepsTheDefaultSafetyMarginInsideTheSoles) {
+  // The security margins (Settings::margin_x / margin_y, 0.02 / 0.01 m by default) shrink every
+  // support box of eq. 13: the ZMP, computed here with eq. 7 on the reference CoM and the wrench
+  // actually applied, stays that far inside the physical soles (their convex hull in DS), up to
+  // the constant-jerk interpolation between MPC samples.
+  const w::Settings<double> d{};
+  EXPECT_DOUBLE_EQ(d.margin_x, 0.02);
+  EXPECT_DOUBLE_EQ(d.margin_y, 0.01);
+  for (w::Mode mode : {w::Mode::kStandard, w::Mode::kLeader, w::Mode::kFollower}) {
+    wt::WalkScenario sc;
+    sc.settings = w::Settings<double>::for_mode(mode);
+    sc.duration_s = 12.0;
+    sc.velocity = Eigen::Vector2d(mode == w::Mode::kFollower ? 0.0 : 0.1, 0.0);
+    if (mode != w::Mode::kStandard) {
+      sc.wrench = [](double, Eigen::Vector3d& f, Eigen::Vector3d&) { f = Eigen::Vector3d(20.0, 5.0, -50.0); };
+    }
+    const wt::WalkLog log = wt::run_walk(sc, generator());
+    ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
+    for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
+    double sole_min = 1, at_samples = 1;
+    for (const auto& s : log.samples) {
+      if (mode == w::Mode::kStandard && s.force.norm() > 0) continue;
+      sole_min = std::min(sole_min, s.sole_margin_applied);
+      if (s.ref.stamp_us % w::kSamplePeriodUs == 0) at_samples = std::min(at_samples, s.zmp_margin_applied);
+    }
+    EXPECT_GE(at_samples, -1e-9) << w::to_string(mode);
+    EXPECT_GE(sole_min, std::min(d.margin_x, d.margin_y) - kBetweenSamplesTolerance) << w::to_string(mode);
+    std::printf("%s: ZMP (applied wrench) >= %.4f m inside the soles\n", w::to_string(mode), sole_min);
+  }
+}
