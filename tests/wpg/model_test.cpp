@@ -246,3 +246,57 @@ TEST(WpgSchedule, FramesFollowTheStepPlan) {
   EXPECT_NEAR(turn.step[1].yaw, fx.left.yaw + 0.3, 1e-15);
   EXPECT_NEAR(turn.step[2].yaw, fx.left.yaw + 0.6, 1e-15);
 }
+
+TEST(WpgStepPlan, SegmentEndsWithItsLastLandingAndRestartsWithTheNextStep) {
+  w::GaitTiming g;
+  g.walk_start_us = 800000;
+  g.last_step = 1;  // two steps: lift-offs 0.8 and 1.6 s, landings 1.5 and 2.3 s
+  EXPECT_EQ(w::phase_at(g, 2300000).kind, w::PhaseKind::kSingleSupport);  // the landing instant
+  EXPECT_EQ(w::phase_at(g, 2305000).kind, w::PhaseKind::kStand);
+  EXPECT_EQ(w::phase_at(g, 9000000).kind, w::PhaseKind::kStand);
+  EXPECT_EQ(w::landings_until(g, 9000000), 2);
+  EXPECT_TRUE(w::GaitTiming(g).steps_after(1600000));  // the last lift-off instant
+  EXPECT_FALSE(g.steps_after(1605000));
+  // Cancelled before its first lift-off: stands, nothing lands.
+  w::GaitTiming c = g;
+  c.last_step = c.first_step - 1;
+  EXPECT_EQ(w::phase_at(c, 1000000).kind, w::PhaseKind::kStand);
+  EXPECT_EQ(w::landings_until(c, 5000000), 0);
+  EXPECT_FALSE(c.steps_after(0));
+  // Restart: global step 2 (the first swing foot's parity continues: step 2 = right again).
+  w::GaitTiming r = g;
+  r.first_step = 2;
+  r.walk_start_us = 5000000;
+  r.last_step = w::kNoLastStep;
+  EXPECT_EQ(w::landings_until(r, 4000000), 2);
+  EXPECT_EQ(w::landings_until(r, 5700000), 3);
+  const w::PhaseAt p = w::phase_at(r, 5005000);
+  EXPECT_EQ(p.step, 2);
+  EXPECT_EQ(p.swing, w::Foot::kRight);
+}
+
+TEST(WpgSchedule, FixedLastLandingGivesKnownFramesAndTheFinalStance) {
+  Fixture fx;
+  fx.g.walk_start_us = 0;
+  fx.g.last_step = 0;  // one step: right foot, lands at 0.7 s
+  const w::FootPose<double> land{0.05, -0.08, 0.02};
+  w::FixedLanding<double> fixed;
+  fixed.step = 0;
+  fixed.pose = land;
+  const w::Schedule<double> sc = w::build_schedule(fx.st, fx.g, 300000, fx.left, fx.right, 0.0, fixed);
+  EXPECT_EQ(sc.used_steps, 0);  // no free footstep: nothing for the MPC to place
+  EXPECT_TRUE(sc.step[1].fixed);
+  EXPECT_FALSE(sc.step[2].taken);
+  for (int k = 0; k < w::kHorizon; ++k) {
+    const std::int64_t t = 300000 + (k + 1) * 100000;
+    const w::SampleFrame<double>& f = sc.sample[k];
+    if (t <= 700000) {  // on the stance foot (footstep 0, the left one)
+      EXPECT_EQ(f.footstep, 0) << t;
+    } else {  // standing on both: origin at the midpoint of the left foot and the landing
+      EXPECT_EQ(f.footstep, -1) << t;
+      EXPECT_NEAR(f.origin.x(), (fx.left.x + land.x) / 2, 1e-15);
+      EXPECT_NEAR(f.origin.y(), (fx.left.y + land.y) / 2, 1e-15);
+      EXPECT_NEAR(f.yaw, (fx.left.yaw + land.yaw) / 2, 1e-15);
+    }
+  }
+}
