@@ -93,9 +93,10 @@ TEST(WpgRobustness, BadReferenceKeepsPlan) {
   expect_plan_kept(w::Mode::kStandard, in, w::WpgStatus::kInvalidReference);
 }
 
-TEST(WpgRobustness, InfeasibleMpcKeepsPlan) {
-  // A sudden 150 N pull while standing: the CoM would have to move back, which needs the ZMP
-  // ahead of c + beta f (eq. 7), outside the sole: no ZMP trajectory exists without a step.
+TEST(WpgRobustness, InfeasibleMpcPublishesARelaxedStopFromTheCurrentState) {
+  // A sudden 150 N pull while standing: at rest, eq. 7 puts the ZMP beta f = c^z f / (m g)
+  // = 0.196 m ahead of the CoM, beyond the 0.08 m box: no trajectory keeps it inside (the MPC
+  // says infeasible) and no stop does either, so the recovery relaxes the ZMP bounds.
   w::Settings<double> st = w::Settings<double>::for_mode(w::Mode::kLeader);
   st.walk = false;
   ASSERT_EQ(gen_a().init(st, kLeft, kRight, 0), w::WpgStatus::kOk);
@@ -105,14 +106,28 @@ TEST(WpgRobustness, InfeasibleMpcKeepsPlan) {
   const std::uint32_t seq = gen_a().current_plan().sequence;
   w::WpgInput<double> in = input(100000, V3(150, 0, 0));
   in.velocity_ref.setZero();
-  EXPECT_EQ(gen_a().plan(in), w::WpgStatus::kInfeasible);
-  EXPECT_EQ(gen_a().current_plan().sequence, seq);
+  ASSERT_GT(0.8 * 150 / (62.4 * 9.81), 0.1 - 0.02);
+  EXPECT_EQ(gen_a().plan(in), w::WpgStatus::kRecoveryRelaxed);
+  EXPECT_EQ(gen_a().info().mpc_status, w::WpgStatus::kInfeasible);
+  EXPECT_TRUE(gen_a().degraded());
+  EXPECT_EQ(gen_a().current_plan().sequence, seq + 1);
+  // Starts exactly where the reference was (no jump), in double support, and comes to rest.
   w::WpgReference<double> after;
-  EXPECT_EQ(gen_a().sample(100000, after), w::WpgStatus::kInfeasible);
+  EXPECT_EQ(gen_a().sample(100000, after), w::WpgStatus::kRecoveryRelaxed);
   EXPECT_EQ(after.com_pos, before.com_pos);
+  EXPECT_EQ(after.com_vel, before.com_vel);
+  EXPECT_EQ(after.phase, w::SupportPhase::kDoubleSupport);
+  double vmax = 0;
+  for (std::int64_t t = 100000; t <= 100000 + 16 * w::kSamplePeriodUs; t += w::kTickUs) {
+    gen_a().sample(t, after);
+    EXPECT_EQ(after.phase, w::SupportPhase::kDoubleSupport);
+    vmax = std::max(vmax, after.com_vel.norm());
+  }
+  EXPECT_LT(vmax, 0.5);
   // Horizon used up with no new plan: the reference holds still and says so.
   EXPECT_EQ(gen_a().sample(100000 + 16 * w::kSamplePeriodUs, after), w::WpgStatus::kPlanExhausted);
   EXPECT_EQ(after.com_vel.norm(), 0.0);
+  EXPECT_EQ(after.phase, w::SupportPhase::kDoubleSupport);
 }
 
 TEST(WpgRobustness, InvalidSettingsRefused) {
@@ -143,4 +158,34 @@ TEST(WpgRobustness, TickAllocatesNothing) {
     EXPECT_EQ(n, 0u) << w::to_string(mode);
     EXPECT_EQ(gen_a().last_status(), w::WpgStatus::kOk);
   }
+}
+
+TEST(WpgRobustness, RecoveryStopsAndModeSwitchesAllocateNothing) {
+  ASSERT_TRUE(cocarry::testing::interposer_active());
+  const w::Settings<double> st = w::Settings<double>::for_mode(w::Mode::kLeader);
+  w::WpgReference<double> ref;
+  w::WpgCommand<double> c;
+  c.mode = w::Mode::kFollower;
+  c.walk = true;
+  cocarry::testing::NoAllocScope guard;
+  ASSERT_EQ(gen_a().init(st, kLeft, kRight, 0), w::WpgStatus::kOk);
+  int recoveries = 0, switches = 0;
+  for (std::int64_t t = 0; t <= 6000000; t += w::kTickUs) {
+    if (t == 1100000) gen_a().request(c);  // switch at the 1.6 s double support
+    if (t == 3000000) {
+      c.walk = false;  // stop at the next double support
+      gen_a().request(c);
+    }
+    if (t % w::kSamplePeriodUs == 0) {
+      // A sudden 200 N pull from 2.0 to 2.5 s: recovery plans.
+      const w::WpgStatus s = gen_a().plan(input(t, V3(t >= 2000000 && t < 2500000 ? 200 : 0, 0, 0)));
+      recoveries += s == w::WpgStatus::kRecoveryStop || s == w::WpgStatus::kRecoveryRelaxed;
+      switches += gen_a().info().mode_switched;
+    }
+    gen_a().sample(t, ref);
+  }
+  const std::uint64_t n = guard.allocations();
+  EXPECT_EQ(n, 0u);
+  EXPECT_GT(recoveries, 0);
+  EXPECT_EQ(switches, 1);
 }
