@@ -69,6 +69,11 @@ Status robot_default_app_settings(const model::RobotModel<S>& m, model::RobotDat
   // QP leaned the robot by pitching the pelvis (1 rad under a 60 N pull at the hands, then a fall)
   // and rolled it +-0.15 rad in single support; the waist joints follow the posture task.
   s.tick.wbc.torso_frame = model::find_frame(model::robot::kTables, "base_link");
+  // The measured wrist loads stay out of the QP's dynamics (eq. 33 as the spec writes it,
+  // WbcSettings::external_forces off): with them in, the 0.1 m/s walk leading the partner fell at
+  // its first lift-off (the held box sank 0.3 m); without them it walks. Standing under a
+  // sustained pull is the opposite case (docs/app.md): a scenario may switch them on.
+  s.tick.wbc.external_forces = false;
   if (s.tick.wbc.torso_frame < 0) return Status::kInvalidInput;
   return Status::kOk;
 }
@@ -134,7 +139,7 @@ class Controller {
   wbc::WbcState fsm_state() const {
     return walking_.mode().hold ? wbc::WbcState::kHoldDoubleSupport : wbc::WbcState::kDoubleSupport;
   }
-  static std::int64_t to_wpg_us(core::Nanoseconds t) { return t.count() / 1000; }
+  static std::int64_t to_wpg_us(core::Nanoseconds t) { return core::to_micros(t); }
 
   Board* board_ = nullptr;
   AppSettings<S> settings_{};

@@ -23,9 +23,10 @@ struct InputFaults {
   bool any() const { return joints + ft + imu > 0; }
 };
 
-/// Board time [ns] -> the estimators' [us] stamps.
+/// Board time [ns] -> the estimators' unsigned [us] stamps (core::to_micros, clamped at 0).
 inline std::uint64_t to_us(hal::Nanoseconds t) {
-  return t.count() <= 0 ? 0u : static_cast<std::uint64_t>(t.count() / 1000);
+  const std::int64_t us = core::to_micros(t);
+  return us <= 0 ? 0u : static_cast<std::uint64_t>(us);
 }
 
 template <typename S>
@@ -47,9 +48,9 @@ InputFaults to_robot_sensors(const hal::SensorFrame& f, estim::RobotSensors<S>& 
   InputFaults faults;
   const S nan = std::numeric_limits<S>::quiet_NaN();
   for (int i = 0; i < estim::kFeet; ++i) {
-    to_wrench_sample(f.ft[static_cast<int>(kAnkleSensorOf[i])], out.ankle[i], faults.ft);
+    to_wrench_sample(f.ft[hal::sensor_index(kAnkleSensorOf[i])], out.ankle[i], faults.ft);
   }
-  for (int i = 0; i < 2; ++i) to_wrench_sample(f.ft[static_cast<int>(kWristSensorOf[i])], out.wrist[i], faults.ft);
+  for (int i = 0; i < 2; ++i) to_wrench_sample(f.ft[hal::sensor_index(kWristSensorOf[i])], out.wrist[i], faults.ft);
   const bool imu_ok = f.imu.valid;
   for (int i = 0; i < 3; ++i) {
     out.imu.gyro(i) = imu_ok ? static_cast<S>(f.imu.gyro[i]) : nan;

@@ -2,8 +2,9 @@
 // The WPG stage of the tick: the walking pattern generator (fw/wpg) fed with the estimated
 // external wrench and the mode's velocity reference.
 //   plan()   major tick (100 ms): the MPC with h_ext averaged over the last major frame (the
-//            mean of the 20 estimates is the anti-aliasing filter of the 100 ms sampling), the
-//            leader's heading integrated from the yaw-rate reference.
+//            mean of the 20 estimates is the anti-aliasing filter of the 100 ms sampling).
+//   apply()  a mode change: Wpg::request() (mode, walk/stop, velocity and yaw rate in the heading
+//            frame; the generator switches at its next double-support plan).
 //   sample() every tick: the reference between two MPC samples (CoM integrated from the planned
 //            jerk, Sect. 5; swing foot eq. 23-24). Plans are double-buffered inside the WPG.
 #include <cstdint>
@@ -21,16 +22,18 @@ class WalkingStage {
   using Vec6 = Eigen::Matrix<S, 6, 1>;
   using Generator = wpg::Wpg<S>;
 
-  /// base: the generator's settings (robot, feet, timing); the behaviour picks mode and walking.
+  /// base: the generator's settings (robot, feet, timing); the mode picks the generator's mode
+  /// and whether it walks (then a runtime command: velocity and yaw rate in the heading frame).
   wpg::WpgStatus init(const wpg::Settings<S>& base, const wpg::FootPose<S>& left, const wpg::FootPose<S>& right,
                       std::int64_t now_us, const ModeCommand& mode) {
     base_ = base;
     mode_ = mode;
-    heading_ = (left.yaw + right.yaw) * S(0.5);
     wrench_sum_.setZero();
     wrench_count_ = 0;
     last_wrench_.setZero();
-    return wpg_.init(settings_for(mode), left, right, now_us);
+    const wpg::WpgStatus s = wpg_.init(settings_for(mode), left, right, now_us);
+    if (s != wpg::WpgStatus::kOk) return s;
+    return wpg_.request(command_for(mode));
   }
 
   /// Every estimation tick: one more h_ext sample for the next plan's mean.
@@ -40,12 +43,12 @@ class WalkingStage {
     ++wrench_count_;
   }
 
-  /// The mode at a double-support point (the caller guarantees the phase).
+  /// A new mode (the caller applies it in double support; the generator switches its own mode,
+  /// walking and stopping at its next double-support plan).
   wpg::WpgStatus apply(const ModeCommand& mode) {
-    const bool same_generator = mode.behaviour == mode_.behaviour;
-    mode_ = mode;
-    if (same_generator) return wpg::WpgStatus::kOk;  // velocity / hold changes need no new mode
-    return wpg::WpgStatus::kInvalidReference;  // PENDING: Wpg::request (wpg branch)
+    const wpg::WpgStatus s = wpg_.request(command_for(mode));
+    if (s == wpg::WpgStatus::kOk) mode_ = mode;
+    return s;
   }
 
   wpg::WpgStatus plan(std::int64_t now_us) {
@@ -58,13 +61,6 @@ class WalkingStage {
     in.now_us = now_us;
     in.force = last_wrench_.template head<3>();
     in.torque = last_wrench_.template tail<3>();
-    if (mode_.behaviour == Behaviour::kLead) {
-      heading_ += static_cast<S>(mode_.yaw_rate) * S(wpg::kSamplePeriodUs) * S(1e-6);
-      const S c = std::cos(heading_), s = std::sin(heading_);
-      const S vx = static_cast<S>(mode_.vx), vy = static_cast<S>(mode_.vy);
-      in.velocity_ref = wpg::Vec2<S>(c * vx - s * vy, s * vx + c * vy);
-    }
-    in.heading_ref = heading_;
     return wpg_.plan(in);
   }
 
@@ -75,18 +71,25 @@ class WalkingStage {
   const ModeCommand& mode() const { return mode_; }
   const Vec6& wrench_used() const { return last_wrench_; }
 
-  /// The generator settings of a behaviour: stand = a leader that does not walk, its CoM free to
-  /// lean against a sustained wrench (K = 0: eq. 7's static offset, Fig. 6).
+  /// The generator settings the first mode starts with: stand = a leader that does not walk, its
+  /// CoM free to lean against a sustained wrench (K = 0: eq. 7's static offset, Fig. 6); a robot
+  /// that starts walking keeps the leader's stiffness (K = 0 let a partner's drag slow it to 60 %).
   wpg::Settings<S> settings_for(const ModeCommand& m) const {
     wpg::Settings<S> s = base_;
-    const wpg::Settings<S> tuned = wpg::Settings<S>::for_mode(generator_mode(m.behaviour));
-    s.mode = tuned.mode;
-    s.w_track = tuned.w_track;
-    s.w_zmp = tuned.w_zmp;
-    s.w_track_lateral = tuned.w_track_lateral;
+    s.mode = generator_mode(m.behaviour);
+    s.set_weights(wpg::Settings<S>::mode_weights(s.mode));
     s.walk = m.behaviour != Behaviour::kStand;
     if (m.behaviour == Behaviour::kStand) s.lead_stiffness[0] = s.lead_stiffness[1] = S(0);
     return s;
+  }
+
+  static wpg::WpgCommand<S> command_for(const ModeCommand& m) {
+    wpg::WpgCommand<S> c;
+    c.mode = generator_mode(m.behaviour);
+    c.walk = m.behaviour != Behaviour::kStand;
+    c.velocity = wpg::Vec2<S>(static_cast<S>(m.vx), static_cast<S>(m.vy));
+    c.yaw_rate = static_cast<S>(m.yaw_rate);
+    return c;
   }
 
   static wpg::Mode generator_mode(Behaviour b) {
@@ -97,7 +100,6 @@ class WalkingStage {
   Generator wpg_{};
   wpg::Settings<S> base_{};
   ModeCommand mode_{};
-  S heading_ = S(0);
   Vec6 wrench_sum_ = Vec6::Zero();
   int wrench_count_ = 0;
   Vec6 last_wrench_ = Vec6::Zero();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "boards/hal/firmware_target.hpp"
 #include "fw/core/spatial/rotation.hpp"
 #include "fw/estim/sample_check.hpp"
 
@@ -22,10 +23,13 @@ Status robot_default_state_settings(RobotStateSettings<S>& s) {
   const model::RobotTables& t = model::robot::kTables;
   s.foot_frame[0] = model::find_frame(t, "LeftFoot");
   s.foot_frame[1] = model::find_frame(t, "RightFoot");
-  s.ankle_sensor_frame[0] = model::find_frame(t, "LeftFootForceSensor");
-  s.ankle_sensor_frame[1] = model::find_frame(t, "RightFootForceSensor");
-  s.wrist_sensor_frame[0] = model::find_frame(t, "RightWristForceSensor");
-  s.wrist_sensor_frame[1] = model::find_frame(t, "LeftWristForceSensor");
+  // The sensor frames are the firmware target's (boards/hal/targets): feet [left, right], wrists of
+  // grasp points 1 (right hand) and 2 (left hand).
+  const hal::TargetConfig& target = hal::kFirmwareTarget;
+  s.ankle_sensor_frame[0] = model::find_frame(t, target.frame(hal::ankle_sensor(hal::Side::kLeft)));
+  s.ankle_sensor_frame[1] = model::find_frame(t, target.frame(hal::ankle_sensor(hal::Side::kRight)));
+  s.wrist_sensor_frame[0] = model::find_frame(t, target.frame(hal::wrist_sensor(hal::Side::kRight)));
+  s.wrist_sensor_frame[1] = model::find_frame(t, target.frame(hal::wrist_sensor(hal::Side::kLeft)));
   for (int f : {s.foot_frame[0], s.foot_frame[1], s.ankle_sensor_frame[0], s.ankle_sensor_frame[1],
                 s.wrist_sensor_frame[0], s.wrist_sensor_frame[1]}) {
     if (f < 0) return Status::kInvalidInput;
@@ -110,7 +114,10 @@ const RobotStateEstimate<S>& RobotStateEstimator<S>::update(const ConfigVector& 
   out_.tilt_model = rpy_model.template head<2>();
   out_.h_ext = h.h_ext;
   out_.h_partner = h.h_partner;
-  for (int i = 0; i < 2; ++i) out_.hand_force[i] = i < settings_.wrench.n_sensors ? wrench_.hand_force(i).norm() : S(0);
+  for (int i = 0; i < 2; ++i) {
+    out_.hand_force_world[i] = i < settings_.wrench.n_sensors ? wrench_.hand_force(i) : Vec3::Zero();
+    out_.hand_force[i] = out_.hand_force_world[i].norm();
+  }
 
   // Encoders: validated and compared with the previous command, not fed back.
   S err = S(0);

@@ -21,6 +21,7 @@
 #include <Eigen/Geometry>
 
 #include "fw/core/status.hpp"
+#include "boards/hal/sensors.hpp"
 #include "fw/estim/attitude_filter.hpp"
 #include "fw/estim/external_wrench.hpp"
 #include "fw/estim/zmp_estimator.hpp"
@@ -28,7 +29,7 @@
 
 namespace cocarry::estim {
 
-inline constexpr int kFeet = 2;  ///< [left, right] (the whole-body controller's order)
+inline constexpr int kFeet = hal::kNumSides;  ///< [left, right]: hal::Side order, as the whole-body controller
 
 template <typename S>
 struct RobotStateSettings {
@@ -73,6 +74,7 @@ struct RobotStateEstimate {
   Vec6 h_ext = Vec6::Zero();          ///< [N; N m] at the CoM, world axes: the WPG's eq. 7 input
   Vec6 h_partner = Vec6::Zero();      ///< h_ext minus the held object's load model
   S hand_force[2] = {S(0), S(0)};     ///< [N] |force| per grasp point (guarded move)
+  Vec3 hand_force_world[2] = {Vec3::Zero(), Vec3::Zero()};  ///< [N] world, on the robot, per grasp point
   S encoder_error = S(0);             ///< [rad] max |encoder - previous command|
   Status zmp_status = Status::kNotReady, attitude_status = Status::kNotReady,
          wrench_status = Status::kNotReady, encoder_status = Status::kNotReady;

@@ -53,6 +53,10 @@ struct WbcSettings {
   /// [1/s^2] Baumgarte position term: eq. 43 + kp (anchor - pose), the anchor latched when the
   /// foot enters contact; corrects the model's second-order foot drift (0: eq. 43 exactly).
   S contact_position_gain = S(0);
+  /// Measured hand forces in the dynamics: eq. 33 becomes tau = H qdd + C qdot + tau_g - J_con' f_con
+  /// - sum_i J_gr,i' f_gr,i, so the contact forces, the ZMP and the joint torques of the solution
+  /// carry the object's weight and the partner's pull (the spec leaves this to the position servos).
+  bool external_forces = false;
   S hold_velocity_damping = S(0);     ///< [1/s] same for the grasp pairs
   S guard_force = S(15);              ///< [N] squeeze: a grasp point stops above this force
   S failure_damping = S(20);          ///< [1/s] QP failure: qddot = -k qdot

@@ -70,6 +70,9 @@ class WholeBodyController {
     Pose object;                                                             ///< o_des
     JointVector posture = JointVector::Zero();                               ///< q_des (eq. 28)
     S grasp_force[kMaxGraspPoints] = {};  ///< [N] measured force magnitude at each grasp point (guarded move)
+    /// [N] world: force the object / partner applies at each grasp point (measured), entered in
+    /// the dynamics of eq. 33 when WbcSettings::external_forces (see settings.hpp).
+    Vec3 grasp_external_force[kMaxGraspPoints] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   };
 
   struct Output {
@@ -120,6 +123,7 @@ class WholeBodyController {
   bool references_finite(const References& ref) const;
   void compute_kinematics(const SubtaskConfig& cfg);
   void update_guard(const References& ref, const SubtaskConfig& cfg);
+  void add_external_forces(const References& ref);
   void build_contact_map(const SubtaskConfig& cfg);
   void build_objective(const References& ref, const SubtaskConfig& cfg);
   void build_constraints(const SubtaskConfig& cfg);

@@ -94,7 +94,8 @@ bool WholeBodyController<S, NB, NF>::references_finite(const References& r) cons
            std::isfinite(r.swing_yaw) && std::isfinite(r.swing_yaw_rate) && r.object.R.allFinite() &&
            r.object.p.allFinite() && r.posture.allFinite();
   for (int i = 0; i < kMaxGraspPoints; ++i) {
-    f = f && r.grasp[i].R.allFinite() && r.grasp[i].p.allFinite() && std::isfinite(r.grasp_force[i]);
+    f = f && r.grasp[i].R.allFinite() && r.grasp[i].p.allFinite() && std::isfinite(r.grasp_force[i]) &&
+        r.grasp_external_force[i].allFinite();
   }
   return f;
 }
@@ -133,6 +134,23 @@ void WholeBodyController<S, NB, NF>::compute_kinematics(const SubtaskConfig& cfg
                                         : settings_.grasp_frame[s - kSlotGrasp0];
     model::frame_jacobian(m, data_, frame, model::ReferenceFrame::kWorldAligned, J_[s]);
     bias_[s] = model::frame_bias_acceleration(m, data_, frame, model::ReferenceFrame::kWorldAligned);
+  }
+}
+
+template <typename S, int NB, int NF>
+void WholeBodyController<S, NB, NF>::add_external_forces(const References& ref) {
+  // nle - sum_i J_gr,i(linear rows)' f_i: the generalised force of the measured hand forces.
+  const ModelT& m = *model_;
+  for (int i = 0; i < settings_.n_grasp; ++i) {
+    const Vec3& f = ref.grasp_external_force[i];
+    if (f.isZero(S(0))) continue;
+    const int s = kSlotGrasp0 + i;
+    if (!slot_used_[s]) {
+      model::frame_jacobian(m, data_, settings_.grasp_frame[i], model::ReferenceFrame::kWorldAligned, J_[s]);
+    }
+    for (int c = 0; c < nv_; ++c) {
+      data_.nle(c) -= J_[s](0, c) * f.x() + J_[s](1, c) * f.y() + J_[s](2, c) * f.z();
+    }
   }
 }
 
@@ -443,6 +461,7 @@ const typename WholeBodyController<S, NB, NF>::Output& WholeBodyController<S, NB
   }
   const SubtaskConfig& cfg = subtask(state_);
   compute_kinematics(cfg);
+  if (settings_.external_forces) add_external_forces(ref);
   update_guard(ref, cfg);
   build_contact_map(cfg);
 

@@ -117,6 +117,7 @@ void WholeBodyTick<S>::build_references(const wpg::WpgReference<S>& ref, const e
   for (int i = 0; i < kMaxGraspPoints; ++i) {
     wref_.grasp[i] = manip.grasp[i];
     wref_.grasp_force[i] = i < 2 ? est.hand_force[i] : S(0);
+    wref_.grasp_external_force[i] = i < 2 ? est.hand_force_world[i] : Vec3::Zero();
   }
   wref_.object = manip.object;
 }

@@ -5,6 +5,9 @@
 
 Writes base_com.png (base and CoM trajectory), feet_ft.png (ankle F/T, sum vs weight),
 wrist_ft.png (wrist F/T), human.png (partner force and hand/object motion) and joints.png.
+Firmware runs (columns fw_*) add com_zmp.png (CoM and ZMP reference vs achieved, Fig. 8 style),
+footsteps.png (feet and CoM from above), interaction.png (partner force, h_ext the firmware
+estimates) and task_times.png (execution time of each executive task per tick).
 Needs only python3-matplotlib (Debian).
 """
 import argparse
@@ -112,6 +115,63 @@ def main():
     ax[1].set_ylabel("tau [N m]")
     ax[1].set_xlabel("t [s]")
     save(fig, out, "joints.png")
+    if "fw_com_ref_x" in c:
+        plot_firmware(c, t, out)
+
+
+def plot_firmware(c, t, out):
+    active = [i for i, p in enumerate(c["fw_phase"]) if p == 2]
+    if not active:
+        return
+    a = active[0]
+    ts = t[a:]
+    fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    for i, k in enumerate("xy"):
+        ax[i].plot(ts, c["fw_com_ref_" + k][a:], label="CoM reference (WPG)")
+        ax[i].plot(ts, c["com_" + k][a:], label="CoM achieved (plant)")
+        ax[i].plot(ts, c["fw_zmp_ref_" + k][a:], "--", lw=0.8, label="ZMP reference")
+        ax[i].plot(ts, c["zmp_" + k][a:], ":", lw=0.8, label="ZMP measured (ankle F/T)")
+        ax[i].set_ylabel(k + " [m]")
+        ax[i].legend(loc="best", fontsize=7)
+    ax[0].set_title("CoM and ZMP, reference vs achieved")
+    ax[1].set_xlabel("t [s]")
+    save(fig, out, "com_zmp.png")
+
+    fig, ax = plt.subplots(figsize=(9, 5))
+    ax.plot(c["com_x"][a:], c["com_y"][a:], label="CoM (plant)")
+    ax.plot(c["fw_com_ref_x"][a:], c["fw_com_ref_y"][a:], "--", label="CoM reference")
+    ax.plot(c["rfoot_x"][a:], c["rfoot_y"][a:], ".", ms=1, label="right ankle (plant)")
+    ax.plot(c["lfoot_x"][a:], c["lfoot_y"][a:], ".", ms=1, label="left ankle (plant)")
+    ax.plot(c["fw_rfoot_x"][a:], c["fw_rfoot_y"][a:], "+", ms=3, label="right sole (plan)")
+    ax.plot(c["fw_lfoot_x"][a:], c["fw_lfoot_y"][a:], "x", ms=3, label="left sole (plan)")
+    ax.set_aspect("equal", "datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.legend(loc="best", fontsize=7)
+    ax.set_title("footsteps from above")
+    save(fig, out, "footsteps.png")
+
+    fig, ax = plt.subplots(figsize=(9, 4))
+    for k in ("fx", "fy", "fz"):
+        ax.plot(t, c["human_" + k], label="partner " + k)
+    for k in ("fx", "fy", "fz"):
+        ax.plot(t, c["fw_hext_" + k], "--", lw=0.8, label="h_ext " + k + " (firmware)")
+    ax.set_ylabel("[N]")
+    ax.set_xlabel("t [s]")
+    ax.legend(loc="best", fontsize=7, ncol=2)
+    ax.set_title("interaction force")
+    save(fig, out, "interaction.png")
+
+    fig, ax = plt.subplots(figsize=(9, 4))
+    for name in c:
+        if name.startswith("us_"):
+            ax.plot(t, c[name], lw=0.6, label=name[3:])
+    ax.set_yscale("log")
+    ax.set_ylabel("[us] (thread CPU time)")
+    ax.set_xlabel("t [s]")
+    ax.legend(loc="best", fontsize=7, ncol=2)
+    ax.set_title("execution time of each task per tick")
+    save(fig, out, "task_times.png")
 
 
 if __name__ == "__main__":

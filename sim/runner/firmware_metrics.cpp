@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fw/wbc/whole_body_tick.hpp"
 #include "sim/runner/support_polygon.hpp"
 
 namespace cocarry::sim {
@@ -84,14 +85,16 @@ void FirmwareMetrics::add(double t, const Plant& plant, const app::TelemetryReco
   const Eigen::Isometry3d b = plant.robot().body_pose(0);
   base_last_ = b.translation();
   yaw_last_ = yaw_of(b.linear());
-  if (rec.plan_status != 0) ++plan_fail_;
-  if (rec.tick_status == 3) ++sensor_;   // wbc::TickStatus::kSensorFault
-  if (rec.tick_status == 4) ++ctrl_;     // wbc::TickStatus::kControllerFault
-  if (rec.support != 0 && last_support_ == 0) ++steps_;
+  if (rec.plan_status != static_cast<std::uint8_t>(wpg::WpgStatus::kOk)) ++plan_fail_;
+  if (rec.tick_status == static_cast<std::uint8_t>(wbc::TickStatus::kSensorFault)) ++sensor_;
+  if (rec.tick_status == static_cast<std::uint8_t>(wbc::TickStatus::kControllerFault)) ++ctrl_;
+  const auto ds = static_cast<std::uint8_t>(wpg::SupportPhase::kDoubleSupport);
+  if (rec.support != ds && last_support_ == ds) ++steps_;
   last_support_ = rec.support;
 
   const Eigen::Vector2d rel = plant.com().head<2>() - feet_mid(plant);
-  if (t >= t_active_ + 0.5 && t < t_active_ + 1.0) {
+  const bool custom = base_t1_ > base_t0_;
+  if (custom ? (t >= base_t0_ && t < base_t1_) : (t >= t_active_ + 0.5 && t < t_active_ + 1.0)) {
     rel_start_ += rel;
     ++n_start_;
   }

@@ -43,6 +43,11 @@ class FirmwareMetrics {
   void add(double t, const Plant& plant, const app::TelemetryRecord& rec, const HumanPartner* human,
            std::int64_t frame_ns, double duration);
   FirmwareFigures finish() const;
+  /// The window [t0, t1) of com_rel_start (default: 0.5 .. 1.0 s after activation).
+  void set_baseline(double t0, double t1) {
+    base_t0_ = t0;
+    base_t1_ = t1;
+  }
   /// The WPG CoM reference of the record in the plant's world (valid once active).
   Eigen::Vector3d to_plant(const double (&p)[3]) const;
   bool aligned() const { return aligned_; }
@@ -56,6 +61,7 @@ class FirmwareMetrics {
   bool aligned_ = false;
   Eigen::Isometry3d fw_to_plant_ = Eigen::Isometry3d::Identity();
   double t_active_ = -1;
+  double base_t0_ = -1, base_t1_ = -1;
   Eigen::Vector3d base0_ = Eigen::Vector3d::Zero(), base_last_ = Eigen::Vector3d::Zero();
   double yaw0_ = 0, yaw_last_ = 0;
   double sum2_ = 0, max_ = 0;

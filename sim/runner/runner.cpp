@@ -113,7 +113,8 @@ std::string RunSummary::to_json() const {
   json_num(o, "human_force_max_N", human_force_max);
   json_num(o, "object_travel_m", object_travel);
   json_num(o, "board_frames_ok", board_frames_ok);
-  json_num(o, "board_errors", board_errors, false);
+  json_num(o, "board_errors", board_errors);
+  o << "  \"board_range_errors\": \"" << board_range_errors << "\"\n";
   o << "}\n";
   return o.str();
 }
@@ -143,15 +144,18 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
     auto tune = [&tu](app::AppSettings<double>& s) {
       if (tu.stabilizer >= 0) s.tick.stabilizer.enabled = tu.stabilizer == 1;
       if (tu.torque_feedforward >= 0) s.torque_feedforward = tu.torque_feedforward == 1;
+      if (tu.external_forces >= 0) s.tick.wbc.external_forces = tu.external_forces == 1;
       if (!std::isnan(tu.dcm_gain)) s.tick.stabilizer.dcm_gain = tu.dcm_gain;
       if (!std::isnan(tu.zmp_gain)) s.tick.stabilizer.zmp_gain = tu.zmp_gain;
       if (!std::isnan(tu.attitude_gain)) s.tick.stabilizer.attitude_gain = tu.attitude_gain;
       if (!std::isnan(tu.step_gain)) s.tick.stabilizer.step_gain = tu.step_gain;
       if (!std::isnan(tu.offset_leak_time)) s.tick.stabilizer.offset_leak_time = tu.offset_leak_time;
       if (!std::isnan(tu.com_stiffness)) s.tick.wbc.com.stiffness = tu.com_stiffness;
+      if (!std::isnan(tu.follower_damping)) s.wpg.imp_damping[0] = s.wpg.imp_damping[1] = tu.follower_damping;
     };
     r->firmware_ = FirmwareLoop::create(r->board_, initial, sc.ramp_time, std::move(events), tune, error);
     if (!r->firmware_) return nullptr;
+    if (!std::isnan(sc.baseline_t0)) r->metrics_.set_baseline(sc.baseline_t0, sc.baseline_t1);
     const model::RobotTables& t = model::robot::kTables;
     for (int j = 0; j < model::kNjoints; ++j) posture[t.bodies[j + 1].joint] = r->firmware_->app().standing_posture(j);
   }
@@ -621,6 +625,22 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   if (object_) sum.object_travel = (object_->pose().translation() - object_start_.translation()).head<2>().norm();
   const hal::BusHealth& h = board_.health();
   sum.board_frames_ok = h.frames_ok;
+  {
+    // Which devices reported out-of-range values (joints by name, then the F/T sensors, the IMU).
+    const hrp4::BoardSpec& spec = board_.spec();
+    std::ostringstream d;
+    const int n_dev = spec.n_joints + hal::kNumForceSensors + 1;
+    for (int i = 0; i < n_dev; ++i) {
+      const std::uint32_t n = board_.device_counters(static_cast<std::uint16_t>(i)).range_errors;
+      if (n == 0) continue;
+      const std::string name = i < spec.n_joints ? spec.joints[i].name
+                               : i < spec.n_joints + hal::kNumForceSensors ? "ft" + std::to_string(i - spec.n_joints)
+                                                                          : "imu";
+      d << (d.tellp() > 0 ? ", " : "") << name << ": " << n;
+    }
+    sum.board_range_errors = d.str();
+    sum.board_range_error_count = h.range_errors;
+  }
   sum.board_errors = h.length_errors + h.header_errors + h.crc_errors + h.frames_lost + h.duplicates + h.range_errors +
                      h.send_errors + h.rejected_commands;
   return sum;

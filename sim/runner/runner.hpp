@@ -72,6 +72,8 @@ struct RunSummary {
   double human_force_max = 0;     ///< max |f| over the run [N]
   double object_travel = 0;       ///< object displacement in x,y over the run [m]
   unsigned board_frames_ok = 0, board_errors = 0;
+  unsigned board_range_error_count = 0;  ///< of board_errors: decoded values out of their physical range
+  std::string board_range_errors;  ///< devices whose decoded values left their physical range: "name: count, ..."
   // Firmware runs only:
   long long allocations_after_init = -1;  ///< heap allocations inside the executive's frames (-1: not counted)
   bool safe_stopped = false;

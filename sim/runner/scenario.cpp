@@ -321,12 +321,14 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
       FirmwareTuning& f = sc.tuning;
       if (t.has("stabilizer")) f.stabilizer = t.boolean("stabilizer", true) ? 1 : 0;
       if (t.has("torque_feedforward")) f.torque_feedforward = t.boolean("torque_feedforward", true) ? 1 : 0;
+      if (t.has("external_forces")) f.external_forces = t.boolean("external_forces", true) ? 1 : 0;
       f.dcm_gain = t.number("dcm_gain", f.dcm_gain);
       f.zmp_gain = t.number("zmp_gain", f.zmp_gain);
       f.attitude_gain = t.number("attitude_gain", f.attitude_gain);
       f.step_gain = t.number("step_gain", f.step_gain);
       f.offset_leak_time = t.number("offset_leak_time", f.offset_leak_time);
       f.com_stiffness = t.number("com_stiffness", f.com_stiffness);
+      f.follower_damping = t.number("follower_damping", f.follower_damping);
       t.finish();
     }
     if (c.has("target")) sc.target_posture = joint_map(c.get("target"), "controller.target");
@@ -338,6 +340,16 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
   if (s.has("object")) parse_object(Section(s.get("object"), "object"), sc);
   if (s.has("human")) parse_human(Section(s.get("human"), "human"), sc);
   if (s.has("pushes")) parse_pushes(s.get("pushes"), sc);
+  if (s.has("summary")) {
+    Section m(s.get("summary"), "summary");
+    if (m.has("baseline")) {
+      const auto v = as_numbers(m.get("baseline"), "summary.baseline", 2);
+      if (!(v[0] >= 0 && v[1] > v[0])) fail(m.get("baseline"), "key 'summary.baseline': expected [t0, t1] with 0 <= t0 < t1");
+      sc.baseline_t0 = v[0];
+      sc.baseline_t1 = v[1];
+    }
+    m.finish();
+  }
   if (s.has("guard")) {
     Section g(s.get("guard"), "guard");
     sc.guard = g.boolean("enabled", sc.guard);

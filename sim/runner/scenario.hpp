@@ -30,7 +30,9 @@ struct FirmwareTuning {
   int stabilizer = -1;                  ///< 0 off, 1 on
   double dcm_gain = NAN, zmp_gain = NAN, attitude_gain = NAN, step_gain = NAN, offset_leak_time = NAN;
   int torque_feedforward = -1;          ///< 0 off, 1 on
+  int external_forces = -1;             ///< measured hand forces in the WBC dynamics: 0 off, 1 on
   double com_stiffness = NAN;           ///< WBC CoM task K [1/s^2]
+  double follower_damping = NAN;        ///< WPG follower impedance B (eq. 17), both axes [N s/m]
 };
 
 /// A horizontal (or any) force on the pelvis for a while: a push.
@@ -53,6 +55,8 @@ struct Scenario {
   std::vector<ScheduledMode> modes;  ///< in time order; the first one at t <= 0 is the initial mode
   double ramp_time = 1.0;            ///< [s] the firmware's start-up ramp to its standing posture
   FirmwareTuning tuning;
+  /// [s] window of the summary's com_rel_feet_start (default: 0.5 .. 1.0 s after activation).
+  double baseline_t0 = NAN, baseline_t1 = NAN;
   std::vector<Push> pushes;
   // posture-hold controller
   std::map<std::string, double> target_posture;  ///< joint targets reached by a ramp

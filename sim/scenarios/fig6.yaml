@@ -1,15 +1,21 @@
-# The spec's Fig. 6 in closed loop: the robot stands holding a 5 kg box in both hands while the
-# partner pulls the box forward with 150 N (ramped over 3 s from 2 s). The firmware's WPG leans
-# the CoM against the measured wrist wrench (eq. 7: c_z f_x / (m g - f_z), about 0.19 m).
-# fig6_load.yaml adds about 500 N of load pressing down; its posture change is smaller by the
-# ratio eq. 7 predicts, (m g - f_z) / (m g - f_z').
+# The spec's Fig. 6 in closed loop: the robot stands holding a 5 kg box in both hands; from 5 s
+# the partner pulls the box forward, ramping to 100 N over 8 s. The firmware's WPG leans the CoM
+# back against the measured wrist wrench (eq. 7 with the wrench at the CoM: the pull at hand
+# height also adds a moment). fig6_load.yaml first adds a load pressing the box down
+# (2-4 s, 100 N; 200 N made the arms give way); the posture change under the same pull is then smaller, by the ratio eq. 7 predicts,
+# (m g - f_z) / (m g - f_z'). The spec's 150 N / 500 N: 500 N held at arm's length exceeds
+# JVRC-1's 100 N m shoulder torque limit (the arms sink and the robot falls), and 150 N makes
+# the WPG fall back on recovery plans (docs/app.md).
 name: fig6
-duration: 10.0
+duration: 16.0
 controller:
   kind: firmware
   ramp_time: 1.0
+  tuning: {external_forces: true}   # the measured pull in the whole-body dynamics (docs/app.md)
   modes:
     - {t: 0, behaviour: stand, hold: true}
+summary:
+  baseline: [4.5, 5.0]     # the CoM before the pull (and after the load)
 object:
   kind: box
   mass: 5.0
@@ -20,4 +26,4 @@ human:
   behaviour: scripted
   grip: false
   forces:
-    - {t0: 2.0, t1: 100.0, force: [150.0, 0.0, 0.0], ramp: 3.0}
+    - {t0: 5.0, t1: 100.0, force: [100.0, 0.0, 0.0], ramp: 8.0}

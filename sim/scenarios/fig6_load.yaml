@@ -1,16 +1,21 @@
-# Fig. 6 with the load: as fig6.yaml, and the partner also presses the box down with 450 N (with the
-# 5 kg box, about 500 N of load in the hands); the robot stands holding a 5 kg box in both hands while the
-# partner pulls the box forward with 150 N (ramped over 3 s from 2 s). The firmware's WPG leans
-# the CoM against the measured wrist wrench (eq. 7: c_z f_x / (m g - f_z), about 0.19 m).
-# fig6_load.yaml adds about 500 N of load pressing down; its posture change is smaller by the
-# ratio eq. 7 predicts, (m g - f_z) / (m g - f_z').
+# Fig. 6 with the load (see fig6.yaml): as fig6, with 100 N pressing the box down from 2 s. The robot stands holding a 5 kg box in both hands; from 5 s
+# the partner pulls the box forward, ramping to 100 N over 8 s. The firmware's WPG leans the CoM
+# back against the measured wrist wrench (eq. 7 with the wrench at the CoM: the pull at hand
+# height also adds a moment). fig6_load.yaml first adds 200 N of load pressing the box down
+# (2-4 s); the posture change under the same pull is then smaller, by the ratio eq. 7 predicts,
+# (m g - f_z) / (m g - f_z'). The spec's 150 N / 500 N: 500 N held at arm's length exceeds
+# JVRC-1's 100 N m shoulder torque limit (the arms sink and the robot falls), and 150 N makes
+# the WPG fall back on recovery plans (docs/app.md).
 name: fig6_load
-duration: 10.0
+duration: 16.0
 controller:
   kind: firmware
   ramp_time: 1.0
+  tuning: {external_forces: true}   # the measured pull in the whole-body dynamics (docs/app.md)
   modes:
     - {t: 0, behaviour: stand, hold: true}
+summary:
+  baseline: [4.5, 5.0]     # the CoM before the pull (and after the load)
 object:
   kind: box
   mass: 5.0
@@ -21,5 +26,5 @@ human:
   behaviour: scripted
   grip: false
   forces:
-    - {t0: 2.0, t1: 100.0, force: [150.0, 0.0, 0.0], ramp: 3.0}
-    - {t0: 2.0, t1: 100.0, force: [0.0, 0.0, -450.0], ramp: 3.0}
+    - {t0: 2.0, t1: 100.0, force: [0.0, 0.0, -100.0], ramp: 2.0}
+    - {t0: 5.0, t1: 100.0, force: [100.0, 0.0, 0.0], ramp: 8.0}

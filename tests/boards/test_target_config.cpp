@@ -12,6 +12,7 @@
 #include "boards/hrp4/hrp4_table.hpp"
 #include "boards/sil/target_config.hpp"
 #include "fw/estim/attitude_filter.hpp"
+#include "fw/estim/robot_state_estimator.hpp"
 #include "fw/estim/external_wrench.hpp"
 #include "fw/estim/zmp_estimator.hpp"
 #include "fw/model/robot.hpp"
@@ -110,15 +111,19 @@ TEST(TargetConfig, FirmwareReadsItsTargetsSensorMapAndRanges) {
   EXPECT_EQ(estim::ZmpSettings<double>{}.torque_limit, t.range(hal::ForceSensor::kLeftAnkle).torque);
   EXPECT_EQ(estim::AttitudeSettings<double>{}.gyro_limit, t.gyro_range);
   EXPECT_EQ(estim::AttitudeSettings<double>{}.accel_limit, t.accel_range);
-  // The whole-body tick's sensor frames are the target's, in the side order (wrists: grasp 1 = right).
+  // The estimation stage's sensor frames are the target's, in the side order (wrists: grasp 1 = right).
+  estim::RobotStateSettings<double> e;
+  ASSERT_EQ(estim::robot_default_state_settings(e), Status::kOk);
   wbc::TickSettings<double> s;
   ASSERT_EQ(wbc::robot_default_tick_settings(s), Status::kOk);
   const model::RobotTables& m = model::robot::kTables;
-  EXPECT_STREQ(m.frames[s.ankle_sensor_frame[wbc::kLeft]].name, "LeftFootForceSensor");
-  EXPECT_STREQ(m.frames[s.ankle_sensor_frame[wbc::kRight]].name, "RightFootForceSensor");
-  EXPECT_STREQ(m.frames[s.wrist_sensor_frame[0]].name, "RightWristForceSensor");
-  EXPECT_STREQ(m.frames[s.wrist_sensor_frame[1]].name, "LeftWristForceSensor");
-  // The feet are [left, right] too.
+  EXPECT_STREQ(m.frames[e.ankle_sensor_frame[wbc::kLeft]].name, "LeftFootForceSensor");
+  EXPECT_STREQ(m.frames[e.ankle_sensor_frame[wbc::kRight]].name, "RightFootForceSensor");
+  EXPECT_STREQ(m.frames[e.wrist_sensor_frame[0]].name, "RightWristForceSensor");
+  EXPECT_STREQ(m.frames[e.wrist_sensor_frame[1]].name, "LeftWristForceSensor");
+  // The feet are [left, right] too, in the estimator and the whole-body controller.
+  EXPECT_EQ(e.foot_frame[wbc::kLeft], s.wbc.foot_frame[wbc::kLeft]);
+  EXPECT_EQ(e.foot_frame[wbc::kRight], s.wbc.foot_frame[wbc::kRight]);
   EXPECT_STREQ(m.frames[s.wbc.foot_frame[wbc::kLeft]].name, "LeftFoot");
   EXPECT_STREQ(m.frames[s.wbc.foot_frame[wbc::kRight]].name, "RightFoot");
 }

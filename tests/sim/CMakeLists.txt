@@ -21,3 +21,9 @@ cocarry_add_test(test_sim_body_grasp SOURCES body_grasp_test.cpp DEPS cocarry_si
 cocarry_add_test(test_sim_statics SOURCES statics_test.cpp DEPS cocarry_sim_runner LABELS host slow TIMEOUT 120)
 cocarry_add_test(test_sim_leader SOURCES leader_test.cpp DEPS cocarry_sim_runner LABELS host slow TIMEOUT 120)
 cocarry_add_test(test_sim_compensation SOURCES compensation_test.cpp DEPS cocarry_sim_runner LABELS host slow TIMEOUT 120)
+# The firmware in the loop (fw/app + fw/exec over the SIL board): closed-loop scenarios.
+if(TARGET cocarry_app)
+  cocarry_add_test(test_sim_closed_loop SOURCES closed_loop_test.cpp DEPS cocarry_sim_runner cocarry_alloc_guard
+                   LABELS host slow TIMEOUT 600)
+  cocarry_add_benchmark(bench_firmware_tick SOURCES bench_firmware_tick.cpp DEPS cocarry_sim_runner)
+endif()

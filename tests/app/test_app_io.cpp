@@ -1,0 +1,107 @@
+// fw/app's pure pieces: the board frame -> estimator samples conversion (sample validation:
+// a sample the board did not validate reaches the estimators as NaN and is counted), the mode
+// request validation, and the servo gain table.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "fw/app/mode.hpp"
+#include "fw/app/sensor_input.hpp"
+#include "fw/app/servo_gains.hpp"
+
+using namespace cocarry;
+using namespace cocarry::app;
+
+namespace {
+
+hal::SensorFrame valid_frame() {
+  hal::SensorFrame f{};
+  f.n_joints = model::kNjoints;
+  for (int j = 0; j < model::kNjoints; ++j) {
+    f.joints[j].valid = true;
+    f.joints[j].q = 0.01 * j;
+    f.joints[j].stamp = hal::Nanoseconds(5'000'000);
+  }
+  for (int k = 0; k < hal::kNumForceSensors; ++k) {
+    f.ft[k].valid = true;
+    f.ft[k].stamp = hal::Nanoseconds(4'000'000);
+    for (int i = 0; i < 6; ++i) f.ft[k].wrench[i] = 10.0 * k + i;  // sensor k, axis i: 10 k + i
+  }
+  f.imu.valid = true;
+  f.imu.stamp = hal::Nanoseconds(4'500'000);
+  f.imu.accel[2] = 9.81;
+  return f;
+}
+
+}  // namespace
+
+TEST(AppSensorInput, MapsEverySensorToItsEstimatorInput) {
+  const hal::SensorFrame f = valid_frame();
+  estim::RobotSensors<double> s;
+  const InputFaults faults = to_robot_sensors(f, s);
+  EXPECT_FALSE(faults.any());
+  // [left, right] ankles, [right, left] wrists (grasp points 1, 2), by the named hal sensors.
+  const int la = hal::sensor_index(hal::ForceSensor::kLeftAnkle), ra = hal::sensor_index(hal::ForceSensor::kRightAnkle);
+  const int rw = hal::sensor_index(hal::ForceSensor::kRightWrist), lw = hal::sensor_index(hal::ForceSensor::kLeftWrist);
+  EXPECT_EQ(s.ankle[0].force.x(), 10.0 * la);
+  EXPECT_EQ(s.ankle[1].torque.z(), 10.0 * ra + 5);
+  EXPECT_EQ(s.wrist[0].force.y(), 10.0 * rw + 1);
+  EXPECT_EQ(s.wrist[1].torque.x(), 10.0 * lw + 3);
+  EXPECT_EQ(s.ankle[0].stamp_us, 4000u);
+  EXPECT_EQ(s.imu.stamp_us, 4500u);
+  EXPECT_EQ(s.imu.accel.z(), 9.81);
+  for (int j = 0; j < model::kNjoints; ++j) EXPECT_EQ(s.encoders(j), 0.01 * j);
+  EXPECT_EQ(s.encoder_stamp_us, 5000u);
+}
+
+TEST(AppSensorInput, UnvalidatedSamplesBecomeNanAndAreCounted) {
+  hal::SensorFrame f = valid_frame();
+  f.joints[3].valid = false;
+  f.ft[hal::sensor_index(hal::ForceSensor::kRightWrist)].saturated = true;
+  f.imu.valid = false;
+  estim::RobotSensors<double> s;
+  const InputFaults faults = to_robot_sensors(f, s);
+  EXPECT_EQ(faults.joints, 1);
+  EXPECT_EQ(faults.ft, 1);
+  EXPECT_EQ(faults.imu, 1);
+  EXPECT_TRUE(std::isnan(s.encoders(3)));
+  EXPECT_FALSE(std::isnan(s.encoders(4)));
+  EXPECT_TRUE(std::isnan(s.wrist[0].force.x()));   // grasp point 1 = right wrist
+  EXPECT_FALSE(std::isnan(s.wrist[1].force.x()));
+  EXPECT_TRUE(std::isnan(s.imu.gyro.y()));
+  // A frame with fewer joints than the model: the missing ones are faults too.
+  f = valid_frame();
+  f.n_joints = model::kNjoints - 2;
+  EXPECT_EQ(to_robot_sensors(f, s).joints, 2);
+}
+
+TEST(AppMode, RequestsAreValidated) {
+  const ModeLimits lim;
+  EXPECT_EQ(lim.check(ModeCommand{}), Status::kOk);
+  ModeCommand lead{Behaviour::kLead, false, 0.1, 0.0, 0.1};
+  EXPECT_EQ(lim.check(lead), Status::kOk);
+  lead.vx = NAN;
+  EXPECT_EQ(lim.check(lead), Status::kInvalidInput);
+  lead.vx = 0.31;
+  EXPECT_EQ(lim.check(lead), Status::kOutOfRange);
+  lead.vx = 0.1;
+  lead.yaw_rate = -0.5;
+  EXPECT_EQ(lim.check(lead), Status::kOutOfRange);
+  // Only the leader tracks a velocity; an unknown behaviour is refused.
+  EXPECT_EQ(lim.check(ModeCommand{Behaviour::kFollow, true, 0.1, 0, 0}), Status::kInvalidInput);
+  EXPECT_EQ(lim.check(ModeCommand{static_cast<Behaviour>(7), false, 0, 0, 0}), Status::kInvalidInput);
+}
+
+TEST(AppServoGains, EveryModelJointHasItsGroupsGains) {
+  const model::RobotTables& t = model::robot::kTables;
+  for (int j = 0; j < model::kNjoints; ++j) {
+    const ServoGain g = servo_gain(t, j);
+    EXPECT_TRUE(contains(t.bodies[j + 1].joint, g.pattern)) << t.bodies[j + 1].joint;
+    EXPECT_GT(g.kp, 0.0);
+    EXPECT_GT(g.kd, 0.0);
+  }
+  EXPECT_EQ(servo_gain(t, model::find_joint(t, "R_KNEE")).kp, 3000.0);
+  EXPECT_EQ(servo_gain(t, model::find_joint(t, "L_WRIST_Y")).kp, 100.0);
+  EXPECT_TRUE(contains("R_ANKLE_P", "ANKLE"));
+  EXPECT_FALSE(contains("R_KNEE", "ANKLE"));
+}
