@@ -11,6 +11,18 @@ add_library(cocarry_build_flags INTERFACE)
 target_include_directories(cocarry_build_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 if(COCARRY_NATIVE AND COCARRY_IS_HOST)
   target_compile_options(cocarry_build_flags INTERFACE -march=native)
+  # GCC 12 reports its own AVX-512 intrinsics (the `__Y` placeholder in avx512fintrin.h, inlined
+  # into Eigen's packet code) as used uninitialised: GCC PR 105593, fixed in GCC 13. Only on that
+  # compiler and only when -march=native enables AVX-512 are the two warnings turned off.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_FLAGS -march=native)
+    check_cxx_source_compiles("#ifndef __AVX512F__\n#error no AVX-512\n#endif\nint main() { return 0; }" COCARRY_NATIVE_HAS_AVX512)
+    unset(CMAKE_REQUIRED_FLAGS)
+    if(COCARRY_NATIVE_HAS_AVX512)
+      target_compile_options(cocarry_build_flags INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized)
+    endif()
+  endif()
 endif()
 if(COCARRY_SANITIZE)
   target_compile_options(cocarry_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

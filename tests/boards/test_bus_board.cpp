@@ -93,7 +93,9 @@ TEST_F(Hrp4BoardTest, JointOrderMapsModelToBus) {
   const std::uint16_t knee = bus_index("R_KNEE_P");
   EXPECT_NEAR(rig->cmd[knee].q_ref, 1.2345, kCount);
   for (std::uint16_t i = 0; i < kHrp4BusJoints; ++i) {
-    if (i != knee) EXPECT_GT(std::fabs(rig->cmd[i].q_ref - 1.2345), 1e-3) << kHrp4Joints[i].name;
+    if (i != knee) {
+      EXPECT_GT(std::fabs(rig->cmd[i].q_ref - 1.2345), 1e-3) << kHrp4Joints[i].name;
+    }
   }
   EXPECT_NEAR(s.joints[3].q, 1.2345, 2 * kCount);
 }

@@ -159,7 +159,9 @@ void expect_every_damage_rejected(const Msg& in, std::size_t size) {
     b[bit / 8] = static_cast<std::uint8_t>(b[bit / 8] ^ (1u << (bit % 8)));
     const DecodeStatus s = decode(b, size, out);
     EXPECT_NE(s, DecodeStatus::kOk) << "bit " << bit;
-    if (bit < 8) EXPECT_EQ(s, DecodeStatus::kBadMagic);
+    if (bit < 8) {
+      EXPECT_EQ(s, DecodeStatus::kBadMagic);
+    }
   }
   EXPECT_EQ(out.seq, 0x1234);
 }

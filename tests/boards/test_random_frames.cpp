@@ -190,7 +190,9 @@ TEST(RandomFrames, BoardAccountsForEveryFrame) {
   hal::SensorFrame s;
   board->read(s);
   for (int i = 0; i < s.n_joints; ++i) {
-    if (s.joints[i].valid) EXPECT_LT(std::fabs(s.joints[i].q), 4.0);
+    if (s.joints[i].valid) {
+      EXPECT_LT(std::fabs(s.joints[i].q), 4.0);
+    }
   }
 }
 

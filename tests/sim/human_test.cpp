@@ -82,8 +82,12 @@ TEST(SimHuman, LeaderReproducesItsVelocityProfileAndLogsTheForceItApplies) {
       f_steady += h.last_wrench().f.x();
       ++n_steady;
     }
-    if (tn > 14.0 && tn < 15.0) EXPECT_NEAR(s.v(), 0.0, 0.002) << tn;
-    if (tn > 17.5) EXPECT_NEAR(s.v(), 0.1, 0.001) << tn;
+    if (tn > 14.0 && tn < 15.0) {
+      EXPECT_NEAR(s.v(), 0.0, 0.002) << tn;
+    }
+    if (tn > 17.5) {
+      EXPECT_NEAR(s.v(), 0.1, 0.001) << tn;
+    }
   }
   // Newton along the rail: the logged force (minus the damper) is what changed the momentum.
   EXPECT_NEAR(s.mass() * (s.v() - v0), impulse, 1e-6);

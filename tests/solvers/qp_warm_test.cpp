@@ -204,7 +204,9 @@ TEST(QpWarm, InterleavedWorkspacesMatchCold) {
     const int n = ph.q.n;
     EXPECT_LT((ph.sol.x.head(n) - cold->x.head(n)).cwiseAbs().maxCoeff(), 1e-9) << tick;
     EXPECT_LT((ph.sol.z.head(ph.q.m) - cold->z.head(ph.q.m)).cwiseAbs().maxCoeff(), 1e-9) << tick;
-    if (ph.q.neq > 0) EXPECT_LT((ph.sol.y.head(ph.q.neq) - cold->y.head(ph.q.neq)).cwiseAbs().maxCoeff(), 1e-9) << tick;
+    if (ph.q.neq > 0) {
+      EXPECT_LT((ph.sol.y.head(ph.q.neq) - cold->y.head(ph.q.neq)).cwiseAbs().maxCoeff(), 1e-9) << tick;
+    }
     EXPECT_LT(qptest::check_kkt(*cold_p, ph.sol).worst(), 1e-9) << tick;
   }
   EXPECT_EQ(reused, 90);

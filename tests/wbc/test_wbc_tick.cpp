@@ -63,7 +63,9 @@ TEST(WbcTick, StabilizerOffEqualsTheBareControllerBitForBit) {
     const auto& b = c.update(ref);
     ASSERT_EQ(b.status, WbcStatus::kOk) << k;
     ASSERT_EQ(out.wbc_status, WbcStatus::kOk) << k;
-    if (k > 0) EXPECT_EQ(out.status, TickStatus::kOk) << k << " zmp " << static_cast<int>(r.est().zmp_status);
+    if (k > 0) {
+      EXPECT_EQ(out.status, TickStatus::kOk) << k << " zmp " << static_cast<int>(r.est().zmp_status);
+    }
     moved = std::max(moved, std::abs(r.est().com.x() - r.c0.x()));
     differing += std::memcmp(out.q_cmd.data(), b.q_cmd.data(), sizeof(double) * out.q_cmd.size()) != 0;
     differing += std::memcmp(out.qdot_cmd.data(), b.qdot_cmd.data(), sizeof(double) * out.qdot_cmd.size()) != 0;
