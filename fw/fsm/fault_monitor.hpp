@@ -1,0 +1,47 @@
+#pragma once
+// Debounced fault conditions (the fault guards of transitions.hpp). A raw condition becomes a
+// fault once it has held for its confirm time; each monitor restarts when the condition clears.
+// The let-go monitor follows the peak of the grasp wrench since the start of the lift and fires
+// when the wrench falls below let_go_fraction of it (Sect. 5.2, Fig. 12: a partner who stops
+// lowers the horizontal pull, but the weight share stays; a partner who lets go removes it).
+#include <cstdint>
+
+#include "fw/fsm/guards.hpp"
+#include "fw/fsm/settings.hpp"
+
+namespace cocarry::fsm {
+
+/// This tick's raw (undebounced) conditions.
+struct FaultConditions {
+  bool qp_failed = false;
+  bool sensor_fault = false;
+  double max_wrist_force = 0.0;    ///< [N]
+  bool let_go_applies = false;     ///< the state watches the grasp wrench
+  double grasp_wrench = 0.0;       ///< [N] |sum f| over the grasp's wrists
+};
+
+class FaultMonitor {
+ public:
+  /// Restart every monitor (configure, and the let-go peak at the start of each lift).
+  void reset() noexcept { *this = FaultMonitor{}; }
+  void reset_let_go() noexcept {
+    let_go_peak_ = 0.0;
+    let_go_ticks_ = 0;
+  }
+
+  /// Advance one tick; returns the confirmed faults as a mask (bit i: Fault i).
+  std::uint8_t update(const FaultConditions& c, const FsmSettings& s) noexcept;
+
+  double let_go_peak() const { return let_go_peak_; }
+
+ private:
+  std::uint32_t qp_ticks_ = 0;
+  std::uint32_t sensor_ticks_ = 0;
+  std::uint32_t force_ticks_ = 0;
+  std::uint32_t let_go_ticks_ = 0;
+  double let_go_peak_ = 0.0;
+};
+
+constexpr std::uint8_t fault_bit(Fault f) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(f)); }
+
+}  // namespace cocarry::fsm
