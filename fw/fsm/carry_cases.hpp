@@ -76,6 +76,7 @@ struct CarryCase {
   bool weight_on_wrists;            ///< the wrist F/T see the robot's share of the weight (lift guard)
   double lift_height;               ///< [m] object raised by this much in "hold while lifting" (eq. 48)
   double typical_half_extents[3];   ///< [m] SCENARIOS.md's suggested object (documentation, tests)
+  double typical_height;            ///< [m] height of O's origin when that object rests (idem)
   StanceSpec robot_stance;
   StanceSpec partner_stance;
   GraspPointSpec points[kMaxGraspPoints];
@@ -92,7 +93,7 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
     // faces the robot across the table. Spec role "-": follower (a front-facing robot is the
     // better follower, Sect. 2.1.3).
     {CaseId::kTable, "table", RelativeTranslation::kFar, Facing::kFront, Facing::kFront, GraspType::kHand,
-     Role::kFollower, kTwoHandedOnly, HandVariant::kTwoHanded, true, 0.10, {0.60, 0.35, 0.375},
+     Role::kFollower, kTwoHandedOnly, HandVariant::kTwoHanded, true, 0.10, {0.60, 0.35, 0.375}, 0.375,
      {{{-1, 0, 0}, {-0.30, 0, 0}}, 0.0},
      {{{+1, 0, 0}, {+0.30, 0, 0}}, kPi},
      {{BodyFrame::kRightHand, {{-1, -0.5, 1}, {0.04, 0, -0.02}}, {-0.06, 0, 0.08}, {0, 0, 0}, kTwoHandedOnly},
@@ -103,7 +104,7 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
     // (one-handed, SCENARIOS.md) or both hands in front of the shoulder. The robot leads facing
     // away from the partner (back-facing: the better leader, Sect. 2.1.3).
     {CaseId::kPipeShoulder, "pipe_shoulder", RelativeTranslation::kFar, Facing::kBack, Facing::kFront,
-     GraspType::kBody, Role::kLeader, kBothVariants, HandVariant::kOneHanded, false, 0.05, {1.25, 0.06, 0.06},
+     GraspType::kBody, Role::kLeader, kBothVariants, HandVariant::kOneHanded, false, 0.05, {1.25, 0.06, 0.06}, 1.31,
      {{{-1, 0, 0}, {0.50, -0.20, 0}}, kPi},
      {{{+1, 0, 0}, {-0.50, -0.20, 0}}, kPi},
      {{BodyFrame::kRightShoulder, {{-1, 0, -1}, {0.50, 0, 0}}, {0, 0, -0.06}, {kPi, 0, 0}, kBothVariants},
@@ -113,7 +114,7 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
      3},
     // stretcher: far, front-back, hand; the two rear handles; the partner leads in front (Fig. 12).
     {CaseId::kStretcher, "stretcher", RelativeTranslation::kFar, Facing::kFront, Facing::kBack, GraspType::kHand,
-     Role::kFollower, kTwoHandedOnly, HandVariant::kTwoHanded, true, 0.05, {1.00, 0.30, 0.03},
+     Role::kFollower, kTwoHandedOnly, HandVariant::kTwoHanded, true, 0.05, {1.00, 0.30, 0.03}, 0.80,
      {{{-1, 0, 0}, {-0.25, 0, 0}}, 0.0},
      {{{+1, 0, 0}, {+0.25, 0, 0}}, 0.0},
      {{BodyFrame::kRightHand, {{-1, -1, 0}, {0, 0, 0}}, {0, 0, 0.08}, {0, 0, 0}, kTwoHandedOnly},
@@ -123,7 +124,7 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
     // bucket: near, side-side, hand; side by side with the same heading, the robot's right hand on
     // its half of one shared handle (hz + 0.35 m above the centre: 0.7 m for a 0.35 m bucket).
     {CaseId::kBucket, "bucket", RelativeTranslation::kNear, Facing::kSide, Facing::kSide, GraspType::kHand,
-     Role::kFollower, kOneHandedOnly, HandVariant::kOneHanded, true, 0.10, {0.15, 0.15, 0.175},
+     Role::kFollower, kOneHandedOnly, HandVariant::kOneHanded, true, 0.10, {0.15, 0.15, 0.175}, 0.175,
      {{{-0.5, 0, 0}, {-0.22, -0.05, 0}}, kHalfPi},
      {{{+0.5, 0, 0}, {+0.22, -0.05, 0}}, kHalfPi},
      {{BodyFrame::kRightHand, {{-0.5, 0, 1}, {0, 0, 0.35}}, {0, 0, 0.08}, {0, 0, 0}, kOneHandedOnly},
@@ -133,7 +134,7 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
     // (palm up, in front of the hip) and clamped from above by the right upper arm. Spec role "-":
     // follower (front-facing).
     {CaseId::kPipeSide, "pipe_side", RelativeTranslation::kFar, Facing::kFront, Facing::kBack, GraspType::kBody,
-     Role::kFollower, kOneHandedOnly, HandVariant::kOneHanded, true, 0.05, {1.50, 0.04, 0.04},
+     Role::kFollower, kOneHandedOnly, HandVariant::kOneHanded, true, 0.05, {1.50, 0.04, 0.04}, 1.00,
      {{{-1, 0, 0}, {0.60, 0.20, 0}}, 0.0},
      {{{+1, 0, 0}, {-0.60, 0.20, 0}}, 0.0},
      {{BodyFrame::kRightUpperArm, {{-1, 0, 1}, {0.55, 0, 0}}, {0, -0.06, 0.06}, {0, 0, 0}, kOneHandedOnly},
@@ -143,7 +144,7 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
     // pipe-front: far, side-side, body; front-wrap: the object hugged against the chest with both
     // arms around its far face, or the right arm only (Fig. 7); the robot leads (Fig. 9).
     {CaseId::kPipeFront, "pipe_front", RelativeTranslation::kFar, Facing::kSide, Facing::kSide, GraspType::kBody,
-     Role::kLeader, kBothVariants, HandVariant::kTwoHanded, false, 0.05, {1.00, 0.125, 0.10},
+     Role::kLeader, kBothVariants, HandVariant::kTwoHanded, false, 0.05, {1.00, 0.125, 0.10}, 1.10,
      {{{-1, 1, 0}, {0.35, 0.14, 0}}, -kHalfPi},
      {{{+1, 1, 0}, {-0.35, 0.14, 0}}, -kHalfPi},
      {{BodyFrame::kChest, {{-1, 1, 0}, {0.35, 0, 0}}, {0, 0.08, 0}, {0, -kHalfPi, 0}, kBothVariants},
