@@ -94,7 +94,7 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
     // better follower, Sect. 2.1.3).
     {CaseId::kTable, "table", RelativeTranslation::kFar, Facing::kFront, Facing::kFront, GraspType::kHand,
      Role::kFollower, kTwoHandedOnly, HandVariant::kTwoHanded, true, 0.10, {0.60, 0.35, 0.375}, 0.375,
-     {{{-1, 0, 0}, {-0.30, 0, 0}}, 0.0},
+     {{{-1, 0, 0}, {-0.22, 0, 0}}, 0.0},
      {{{+1, 0, 0}, {+0.30, 0, 0}}, kPi},
      {{BodyFrame::kRightHand, {{-1, -0.5, 1}, {0.04, 0, -0.02}}, {-0.06, 0, 0.08}, {0, 0, 0}, kTwoHandedOnly},
       {BodyFrame::kLeftHand, {{-1, +0.5, 1}, {0.04, 0, -0.02}}, {-0.06, 0, 0.08}, {0, 0, 0}, kTwoHandedOnly},

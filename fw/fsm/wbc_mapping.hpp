@@ -1,6 +1,7 @@
 #pragma once
 // SubtaskProblem -> wbc::WbcState, by name (the whole-body controller's subtask table,
 // fw/wbc/config.hpp). Header-only: the FSM library itself does not depend on fw/wbc.
+#include "fw/fsm/carry_cases.hpp"
 #include "fw/fsm/subtask.hpp"
 #include "fw/wbc/config.hpp"
 
