@@ -29,9 +29,9 @@ std::uint8_t FaultMonitor::update(const FaultConditions& c, const FsmSettings& s
   if (confirm(over, force_ticks_, s.ticks(s.force_confirm_s))) mask |= fault_bit(Fault::kForceTooLarge);
 
   bool dropped = false;
-  if (c.let_go_applies && std::isfinite(c.grasp_wrench)) {
-    if (c.grasp_wrench > let_go_peak_) let_go_peak_ = c.grasp_wrench;
-    dropped = let_go_peak_ >= s.let_go_min_peak && c.grasp_wrench < s.let_go_fraction * let_go_peak_;
+  if (c.let_go_applies && std::isfinite(c.grasp_load)) {
+    if (c.grasp_load > let_go_peak_) let_go_peak_ = c.grasp_load;
+    dropped = let_go_peak_ >= s.let_go_min_peak && c.grasp_load < s.let_go_fraction * let_go_peak_;
   }
   if (confirm(dropped, let_go_ticks_, s.ticks(s.let_go_confirm_s))) mask |= fault_bit(Fault::kPartnerLetGo);
   return mask;

@@ -1,9 +1,11 @@
 #pragma once
 // Debounced fault conditions (the fault guards of transitions.hpp). A raw condition becomes a
 // fault once it has held for its confirm time; each monitor restarts when the condition clears.
-// The let-go monitor follows the peak of the grasp wrench since the start of the lift and fires
-// when the wrench falls below let_go_fraction of it (Sect. 5.2, Fig. 12: a partner who stops
-// lowers the horizontal pull, but the weight share stays; a partner who lets go removes it).
+// The let-go monitor follows the peak of the grasp load since the start of the lift and fires
+// when the load falls below let_go_fraction of it. The grasp load is what the wrists can sense of
+// the grasp (Sect. 5.2: force sensing only in the wrists): the vertical load for hand-borne cases,
+// the squeeze (normal force) for body grasps. A partner who stops lowers the horizontal pull
+// (Fig. 12) but leaves the load; an object that drops out of the grasp removes it.
 #include <cstdint>
 
 #include "fw/fsm/guards.hpp"
@@ -17,7 +19,7 @@ struct FaultConditions {
   bool sensor_fault = false;
   double max_wrist_force = 0.0;    ///< [N]
   bool let_go_applies = false;     ///< the state watches the grasp wrench
-  double grasp_wrench = 0.0;       ///< [N] |sum f| over the grasp's wrists
+  double grasp_load = 0.0;         ///< [N] vertical load or squeeze over the grasp's wrists
 };
 
 class FaultMonitor {

@@ -160,7 +160,8 @@ const FsmOutput& Fsm::step(const FsmInputs& in) noexcept {
   fc.sensor_fault = !in.sensors_ok || !inputs_finite(in) || (spec.needs_object_pose && !in.object_valid);
   fc.max_wrist_force = max_wrist_force(in);
   fc.let_go_applies = state_ == State::kLift || state_ == State::kCarry;
-  fc.grasp_wrench = grasp_wrench(in, wrist_mask(targets_.grasp, targets_.grasp_count));
+  fc.grasp_load = c.weight_on_wrists ? vertical_load(in, wrist_mask(targets_.grasp, targets_.grasp_count))
+                                     : normal_force(in, targets_.grasp, targets_.grasp_count);
   const std::uint8_t faults = monitor_.update(fc, settings_);
   out_.faults.active_mask = faults;
 

@@ -11,7 +11,7 @@ enum class Guard : std::uint8_t {
   kQpFailed = 0,     ///< the whole-body QP failed for qp_fail_confirm consecutive ticks
   kSensorFault,      ///< estimator / sensor fault, or the object pose is lost while needed
   kForceTooLarge,    ///< a wrist force above force_max
-  kPartnerLetGo,     ///< the grasp wrench dropped below let_go_fraction of its peak while holding
+  kPartnerLetGo,     ///< the grasp load dropped below let_go_fraction of its peak while holding
   // Nominal progress (Fig. 3 order).
   kStartRequested,   ///< operator start, object pose known
   kAtStance,         ///< stance within tolerance of its target, quasi-static

@@ -31,14 +31,6 @@ double vertical_load(const FsmInputs& in, std::uint8_t wrists) noexcept {
   return -fz;
 }
 
-double grasp_wrench(const FsmInputs& in, std::uint8_t wrists) noexcept {
-  Eigen::Vector3d f = Eigen::Vector3d::Zero();
-  for (int w = 0; w < kWrists; ++w) {
-    if (wrists & (1u << static_cast<unsigned>(w))) f += in.wrist_force[w];
-  }
-  return f.norm();
-}
-
 double max_wrist_force(const FsmInputs& in) noexcept {
   double m = 0.0;
   for (const Eigen::Vector3d& f : in.wrist_force) m = std::fmax(m, f.norm());

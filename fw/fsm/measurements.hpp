@@ -17,9 +17,6 @@ double normal_force(const FsmInputs& in, const GraspTarget* targets, int count) 
 /// Vertical load carried by the selected wrists: -(sum f_z) [N] (the weight pushes the hands down).
 double vertical_load(const FsmInputs& in, std::uint8_t wrists) noexcept;
 
-/// |sum f| over the selected wrists [N]: the grasp wrench the let-go monitor watches.
-double grasp_wrench(const FsmInputs& in, std::uint8_t wrists) noexcept;
-
 /// Largest |f| over all wrists [N] (force limit).
 double max_wrist_force(const FsmInputs& in) noexcept;
 

@@ -37,7 +37,7 @@ struct FsmSettings {
 
   double force_max = 250.0;          ///< [N] any wrist |f| above this is "force too large"
   double force_confirm_s = 0.02;     ///< [s] it must last this long (a 4-tick spike filter)
-  double let_go_fraction = 0.3;      ///< grasp wrench below this fraction of its peak while holding = let go
+  double let_go_fraction = 0.3;      ///< grasp load below this fraction of its peak while holding = let go
   double let_go_min_peak = 10.0;     ///< [N] the let-go monitor is armed once the peak reached this
   double let_go_confirm_s = 0.10;    ///< [s] the drop must last this long
   std::uint32_t qp_fail_confirm_ticks = 3;  ///< consecutive failed QPs (the WBC holds its last command meanwhile)

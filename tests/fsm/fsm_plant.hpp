@@ -44,6 +44,11 @@ class Plant {
   /// Next inputs from the FSM's output of the last tick.
   void advance(const FsmOutput& out) {
     ++in_.tick;
+    // A healthy robot unless a test injects otherwise for this tick.
+    in_.qp_ok = true;
+    in_.sensors_ok = true;
+    in_.object_valid = true;
+    in_.command.reset = false;
     const CarryCase& c = carry_case(task_.case_id);
     if (out.state != State::kCarry) carry_ticks_ = 0;
 
