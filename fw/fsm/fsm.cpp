@@ -117,14 +117,15 @@ void Fsm::enter(State to, Guard guard, const FsmInputs& in) noexcept {
 }
 
 void Fsm::handle_role_request(const FsmInputs& in) noexcept {
-  const bool request = in.command.role_change;
-  const bool edge = request && !role_request_last_;
-  role_request_last_ = request;
-  if (request && in.command.requested_role != role_) {
+  // A request is its rising edge: made inside the carry it waits for double support, made
+  // anywhere else it is rejected (holding the command into the carry does not renew it).
+  const bool edge = in.command.role_change && !role_request_last_;
+  role_request_last_ = in.command.role_change;
+  if (edge && in.command.requested_role != role_) {
     if (state_ == State::kCarry) {
       role_pending_ = true;
       pending_role_ = in.command.requested_role;
-    } else if (edge) {
+    } else {
       ++out_.role_changes_rejected;
     }
   }

@@ -49,6 +49,7 @@ class Plant {
     in_.sensors_ok = true;
     in_.object_valid = true;
     in_.command.reset = false;
+    in_.command.role_change = false;
     const CarryCase& c = carry_case(task_.case_id);
     if (out.state != State::kCarry) carry_ticks_ = 0;
 
