@@ -24,7 +24,9 @@ cocarry_host_library(cocarry_sim_plant SOURCES
   plant/plant.cpp
   plant/ft_sensors.cpp
   objects/carried_object.cpp
+  objects/object_spec.cpp
   human/human_partner.cpp
+  human/human_behaviour.cpp
   DEPS PkgConfig::BULLET cocarry_urdf)
 target_compile_definitions(cocarry_sim_plant PUBLIC COCARRY_JVRC1_DIR="${COCARRY_JVRC1_DIR}")
 
@@ -36,7 +38,7 @@ cocarry_host_library(cocarry_sim_runner SOURCES
   runner/firmware_loop.cpp
   runner/support_polygon.cpp
   runner/firmware_metrics.cpp
-  DEPS cocarry_sim_plant cocarry_sil cocarry_app yaml-cpp)
+  DEPS cocarry_sim_plant cocarry_sil cocarry_app cocarry_hostio yaml-cpp)
 target_compile_definitions(cocarry_sim_runner PUBLIC COCARRY_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 add_executable(cocarry-sil cli/cocarry_sil_main.cpp)

@@ -1,72 +1,102 @@
 // cocarry-sil: runs a SIL scenario against the Bullet plant.
 //   cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S]
 // writes DIR/log.csv (one row per logged 5 ms tick) and DIR/summary.json.
-#include <filesystem>
+// Exit status (docs/sim.md "Exit status"): 0 ok, 1 the robot fell, 2 bad usage / scenario / robot,
+// 3 cannot write the output, 4 stopped by the tip-over guard, 5 firmware safe stop,
+// 6 the simulation diverged (non-finite plant state: no figure of the run can be trusted).
 #include <fstream>
 #include <iostream>
-#include <cstdlib>
 #include <string>
 
 #include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/runner.hpp"
+#include "toolchain/common/host_io.hpp"
 
 namespace {
 
-int usage() {
-  std::cerr << "usage: cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S]\n"
-               "  SCENARIO.yaml  a scenario file (see sim/scenarios/, docs/sim.md)\n"
-               "  --out DIR      output folder: log.csv, summary.json\n"
-               "  --realtime     free-running: pace the simulation to the wall clock\n"
-               "  --quiet        no progress output\n"
-               "  --duration S   override the scenario's duration [s]\n"
-               "exit status: 0 ok, 1 the robot fell, 2 bad usage or scenario, 3 cannot write output,\n"
-               "             4 stopped by the tip-over guard (the robot was being dragged over: summary.json stop_reason),\n"
-               "             5 the firmware entered its safe stop (summary.json firmware.safe_stop_reason)\n";
-  return 2;
+constexpr int kExitOk = 0, kExitFell = 1, kExitUsage = 2, kExitOutput = 3, kExitGuardStop = 4, kExitSafeStop = 5,
+              kExitDiverged = 6;
+
+void print_usage(std::ostream& o) {
+  o << "usage: cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S]\n"
+       "  SCENARIO.yaml  a scenario file (see sim/scenarios/, docs/sim.md)\n"
+       "  --out DIR      output folder (created; must be writable): log.csv, summary.json\n"
+       "  --realtime     free-running: pace the simulation to the wall clock\n"
+       "  --quiet        no progress output\n"
+       "  --duration S   override the scenario's duration [s], a number in (0, 3600]\n"
+       "exit status: 0 ok, 1 the robot fell, 2 bad usage, scenario or robot, 3 cannot write output,\n"
+       "             4 stopped by the tip-over guard (the robot was being dragged over: summary.json stop_reason),\n"
+       "             5 the firmware entered its safe stop (summary.json firmware.safe_stop_reason),\n"
+       "             6 the simulation diverged (non-finite plant state: summary.json diverged)\n";
+}
+
+int usage_error(const std::string& message) {
+  std::cerr << "cocarry-sil: " << message << "\n";
+  print_usage(std::cerr);
+  return kExitUsage;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace cocarry::sim;
+  namespace hio = cocarry::hostio;
   // Heap allocations inside the firmware's tasks are counted and reported (summary.json).
   set_allocation_probe(+[]() -> std::uint64_t { return cocarry::testing::allocation_totals().allocations; });
-  if (argc < 3 || std::string(argv[1]) != "run") return usage();
-  std::string scenario_path = argv[2], out_dir;
+  hio::Options o(argc, argv, 1);
+  std::string command;
+  if (!o.next(command)) return usage_error("missing command (run)");
+  if (command == "--help" || command == "-h") {
+    print_usage(std::cout);
+    return kExitOk;
+  }
+  if (command != "run") return usage_error("unknown command '" + command + "' (expected run)");
+  std::string scenario_path, out_dir, a;
   bool realtime = false, quiet = false;
   double duration = -1;
-  for (int i = 3; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
-    else if (a == "--realtime") realtime = true;
-    else if (a == "--quiet") quiet = true;
-    else if (a == "--duration" && i + 1 < argc) {
-      char* end = nullptr;
-      const char* v = argv[++i];
-      duration = std::strtod(v, &end);
-      if (end == v || *end != '\0' || !(duration > 0) || duration > 3600) {
-        std::cerr << "cocarry-sil: --duration must be a number of seconds in (0, 3600], got '" << v << "'\n";
-        return 2;
-      }
+  while (o.next(a)) {
+    if (a == "--out") {
+      if (!o.value(a, out_dir)) return usage_error(o.error());
+      if (out_dir.empty()) return usage_error("--out: empty folder name");
+    } else if (a == "--realtime") {
+      realtime = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (a == "--duration") {
+      if (!o.number(a, hio::Range::positive(3600), duration)) return usage_error(o.error());
+    } else if (a.size() > 1 && a[0] == '-') {
+      o.unknown(a);
+      return usage_error(o.error());
+    } else if (scenario_path.empty()) {
+      scenario_path = a;
+    } else {
+      return usage_error("more than one scenario ('" + scenario_path + "', '" + a + "')");
     }
-    else return usage();
   }
-  if (out_dir.empty()) return usage();
+  if (scenario_path.empty()) return usage_error("missing SCENARIO.yaml");
+  if (out_dir.empty()) return usage_error("missing --out DIR");
 
   Scenario sc;
   std::string error;
   if (!load_scenario(scenario_path, sc, error)) {
     std::cerr << "cocarry-sil: " << error << "\n";
-    return 2;
+    return kExitUsage;
   }
   if (duration > 0) sc.duration = duration;
+  if (!check_scenario(sc, error)) {
+    std::cerr << "cocarry-sil: " << error << (duration > 0 ? " (after --duration)" : "") << "\n";
+    return kExitUsage;
+  }
+  // The output folder is proved writable before any simulation time is spent.
+  if (!hio::prepare_output_dir(out_dir, error)) {
+    std::cerr << "cocarry-sil: --out " << error << "\n";
+    return kExitOutput;
+  }
   auto runner = Runner::create(sc, error);
   if (!runner) {
     std::cerr << "cocarry-sil: " << error << "\n";
-    return 2;
+    return kExitUsage;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
   RunOptions opt;
   opt.realtime = realtime;
   opt.progress = quiet ? nullptr : &std::cerr;
@@ -75,11 +105,25 @@ int main(int argc, char** argv) {
   const std::string csv = out_dir + "/log.csv", json = out_dir + "/summary.json";
   if (!log.write_csv(csv)) {
     std::cerr << "cocarry-sil: cannot write " << csv << "\n";
-    return 3;
+    return kExitOutput;
   }
-  std::ofstream(json) << s.to_json();
-  if (!quiet) std::cout << s.to_json();
+  const std::string text = s.to_json();
+  {
+    std::ofstream f(json);
+    f << text;
+    f.close();
+    if (!f) {
+      std::cerr << "cocarry-sil: cannot write " << json << "\n";
+      return kExitOutput;
+    }
+  }
+  if (!quiet) std::cout << text;
   std::cerr << "cocarry-sil: wrote " << csv << " and " << json << "\n";
+  if (s.diverged) {
+    std::cerr << "cocarry-sil: the simulation diverged at t = " << s.diverged_time
+              << " s (non-finite plant state); the run's figures are not valid\n";
+    return kExitDiverged;
+  }
   if (s.stopped) std::cerr << "cocarry-sil: " << s.stop_reason << "\n";
-  return s.fell ? 1 : s.stopped ? 4 : s.safe_stopped ? 5 : 0;
+  return s.fell ? kExitFell : s.stopped ? kExitGuardStop : s.safe_stopped ? kExitSafeStop : kExitOk;
 }

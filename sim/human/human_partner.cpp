@@ -4,25 +4,6 @@
 
 namespace cocarry::sim {
 
-const char* to_string(HumanBehaviour b) {
-  switch (b) {
-    case HumanBehaviour::kHold: return "hold";
-    case HumanBehaviour::kLeader: return "leader";
-    case HumanBehaviour::kFollower: return "follower";
-    case HumanBehaviour::kScripted: return "scripted";
-  }
-  return "?";
-}
-
-bool parse_human_behaviour(const std::string& s, HumanBehaviour& out) {
-  for (HumanBehaviour b : {HumanBehaviour::kHold, HumanBehaviour::kLeader, HumanBehaviour::kFollower, HumanBehaviour::kScripted})
-    if (s == to_string(b)) {
-      out = b;
-      return true;
-    }
-  return false;
-}
-
 void HumanPartner::reset(const Eigen::Isometry3d& handle) {
   hand_ = handle;
   hand_vel_.setZero();

@@ -9,6 +9,8 @@
 #include <ctime>
 #include <limits>
 
+#include "toolchain/common/host_io.hpp"
+
 namespace cocarry::sim {
 namespace {
 
@@ -28,18 +30,19 @@ Eigen::Vector3d rpy_of(const Eigen::Matrix3d& R) {
                          std::atan2(R(1, 0), R(0, 0)));
 }
 
+// Non-finite values are written as null (valid JSON, and never a plausible 0).
 void json_num(std::ostringstream& o, const char* key, double v, bool comma = true) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", std::isfinite(v) ? v : 0.0);
-  o << "  \"" << key << "\": " << buf << (comma ? ",\n" : "\n");
+  o << "  \"" << key << "\": " << hostio::json_number(v, "%.9g") << (comma ? ",\n" : "\n");
 }
+
+std::string jstr(const std::string& s) { return hostio::json_string(s); }
 
 void json_timing(std::ostringstream& o, const TaskTiming& t) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "{\"name\": \"%s\", \"count\": %lu, \"overruns\": %lu, \"skipped\": %lu, \"min_us\": %.3f, "
+                "{\"name\": %s, \"count\": %lu, \"overruns\": %lu, \"skipped\": %lu, \"min_us\": %.3f, "
                 "\"mean_us\": %.3f, \"max_us\": %.3f, \"p99_upper_us\": %.3f, \"budget_us\": %.1f}",
-                t.name.c_str(), t.count, t.overruns, t.skipped, t.min_us, t.mean_us, t.max_us, t.p99_upper_us, t.budget_us);
+                jstr(t.name).c_str(), t.count, t.overruns, t.skipped, t.min_us, t.mean_us, t.max_us, t.p99_upper_us, t.budget_us);
   o << buf;
 }
 
@@ -47,13 +50,13 @@ void json_timing(std::ostringstream& o, const TaskTiming& t) {
 
 std::string RunSummary::to_json() const {
   std::ostringstream o;
-  o << "{\n  \"scenario\": \"" << scenario << "\",\n";
-  o << "  \"controller\": \"" << controller << "\",\n";
+  o << "{\n  \"scenario\": " << jstr(scenario) << ",\n";
+  o << "  \"controller\": " << jstr(controller) << ",\n";
   if (controller == "firmware") {
     o << "  \"firmware\": {\n";
     o << "    \"allocations_after_init\": " << allocations_after_init << ",\n";
-    o << "    \"safe_stopped\": " << (safe_stopped ? "true" : "false") << ", \"safe_stop_reason\": \"" << safe_stop_reason
-      << "\", \"final_phase\": \"" << final_phase << "\",\n";
+    o << "    \"safe_stopped\": " << (safe_stopped ? "true" : "false") << ", \"safe_stop_reason\": " << jstr(safe_stop_reason)
+      << ", \"final_phase\": " << jstr(final_phase) << ",\n";
     o << "    \"mode_rejections\": " << mode_rejections << ",\n";
     // Non-finite figures (e.g. no support polygon) are written as null: the file stays valid JSON.
     auto num = [](double v, const char* fmt = "%.4f") {
@@ -97,9 +100,11 @@ std::string RunSummary::to_json() const {
   json_num(o, "cpu_real_time_factor", cpu_real_time_factor);
   json_num(o, "cpu_us_per_plant_step", cpu_us_per_plant_step);
   o << "  \"fell\": " << (fell ? "true" : "false") << ",\n";
+  o << "  \"diverged\": " << (diverged ? "true" : "false") << ",\n";
+  json_num(o, "diverged_time_s", diverged ? diverged_time : NAN);
   o << "  \"stopped\": " << (stopped ? "true" : "false") << ",\n";
   json_num(o, "stop_time_s", stop_time);
-  o << "  \"stop_reason\": \"" << stop_reason << "\",\n";
+  o << "  \"stop_reason\": " << jstr(stop_reason) << ",\n";
   json_num(o, "cop_edge_margin_min_m", cop_edge_margin_min);
   json_num(o, "max_foot_drift_mm", max_foot_drift_mm);
   json_num(o, "robot_weight_N", weight);
@@ -108,13 +113,14 @@ std::string RunSummary::to_json() const {
   json_num(o, "object_weight_N", object_weight);
   json_num(o, "wrist_fz_sum_N", wrist_fz_sum);
   o << "  \"grasped\": " << (grasped ? "true" : "false") << ",\n";
-  o << "  \"grasp_message\": \"" << grasp_message << "\",\n";
-  o << "  \"human_force_mean_N\": [" << human_force_mean[0] << ", " << human_force_mean[1] << ", " << human_force_mean[2] << "],\n";
+  o << "  \"grasp_message\": " << jstr(grasp_message) << ",\n";
+  o << "  \"human_force_mean_N\": [" << hostio::json_number(human_force_mean[0], "%.9g") << ", "
+    << hostio::json_number(human_force_mean[1], "%.9g") << ", " << hostio::json_number(human_force_mean[2], "%.9g") << "],\n";
   json_num(o, "human_force_max_N", human_force_max);
   json_num(o, "object_travel_m", object_travel);
   json_num(o, "board_frames_ok", board_frames_ok);
   json_num(o, "board_errors", board_errors);
-  o << "  \"board_range_errors\": \"" << board_range_errors << "\"\n";
+  o << "  \"board_range_errors\": " << jstr(board_range_errors) << "\n";
   o << "}\n";
   return o.str();
 }
@@ -554,6 +560,11 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
       }
     }
     const Eigen::Isometry3d base = p.robot().body_pose(0);
+    if (!base.translation().allFinite() || !base.linear().allFinite()) {  // NaN would pass the fall test
+      sum.diverged = true;
+      sum.diverged_time = t;
+      break;
+    }
     if (base.translation().z() < 0.6 * base_z0 || base.linear()(2, 2) < std::cos(0.6)) {
       if (!sum.fell) fell_at = t;
       sum.fell = true;

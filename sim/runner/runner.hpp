@@ -56,6 +56,10 @@ struct RunSummary {
   double cpu_real_time_factor = 0;  ///< simulated / CPU time
   double cpu_us_per_plant_step = 0;
   bool fell = false;
+  /// The plant state (base pose) became non-finite: the run ended there and none of its figures
+  /// can be trusted (cocarry-sil exit status 6). A NaN pose would otherwise pass the fall test.
+  bool diverged = false;
+  double diverged_time = 0;       ///< [s] simulated time the state was first non-finite
   bool stopped = false;           ///< the tip-over guard ended the run early ("dragged"): see stop_reason
   double stop_time = 0;           ///< [s] simulated time the guard fired
   std::string stop_reason;

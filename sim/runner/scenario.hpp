@@ -2,6 +2,7 @@
 // A SIL scenario, read from a YAML file in sim/scenarios/ (format: docs/sim.md).
 // Malformed files are rejected with a message naming the key and its line.
 #include <cmath>
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -92,8 +93,16 @@ struct Scenario {
 /// The standing posture used when a scenario does not override it (knees bent, arms down).
 std::map<std::string, double> default_standing_posture();
 
-/// Parses a scenario. Returns false with "file:line: message" on any error.
+/// Largest scenario file read (shipped ones are a few kB; /dev/urandom or a huge file is refused).
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
+
+/// Parses a scenario. Returns false with "file:line: message" on any error: every number is
+/// finite and inside its documented range, every enum one of its names, no key unknown or
+/// given twice, no key the scenario's controller kind would ignore (docs/sim.md "Validation").
+/// A path that is not a regular file of at most kMaxScenarioBytes is an error ("file: ...").
 bool load_scenario(const std::string& path, Scenario& out, std::string& error);
 bool parse_scenario(const std::string& yaml_text, const std::string& source, Scenario& out, std::string& error);
+/// Cross-field checks after a command-line override (cocarry-sil --duration): false with a message.
+bool check_scenario(const Scenario& sc, std::string& error);
 
 }  // namespace cocarry::sim

@@ -43,28 +43,7 @@ endif()
 
 cocarry_add_benchmark(bench_boards SOURCES bench_boards.cpp DEPS cocarry_sil)
 
-# libFuzzer target: only when the compiler supports -fsanitize=fuzzer (clang). Not a ctest test;
-# run it by hand: build/<dir>/tests/boards/fuzz_boards_decoders -max_total_time=60
-if(COCARRY_IS_HOST)
-  include(CheckCXXSourceCompiles)
-  set(CMAKE_REQUIRED_FLAGS "-fsanitize=fuzzer")
-  check_cxx_source_compiles("
-    #include <cstdint>
-    #include <cstddef>
-    extern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }"
-    COCARRY_HAS_LIBFUZZER)
-  unset(CMAKE_REQUIRED_FLAGS)
-  if(COCARRY_HAS_LIBFUZZER)
-    # The code under test is compiled into the fuzzer itself so that it carries coverage
-    # instrumentation (a prebuilt library would leave libFuzzer blind).
-    set(_b ${PROJECT_SOURCE_DIR}/boards)
-    add_executable(fuzz_boards_decoders fuzz_decoders.cpp ${_b}/hrp4/bus/frames.cpp
-      ${_b}/hrp4/bus/bus_board.cpp ${_b}/hrp4/bus/device_side.cpp)
-    target_compile_options(fuzz_boards_decoders PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-    target_link_options(fuzz_boards_decoders PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(fuzz_boards_decoders PRIVATE cocarry_build_flags cocarry::eigen)
-  endif()
-endif()
+# fuzz_decoders.cpp is a libFuzzer target: built with clang by tests/fuzz (docs/build.md "Fuzzing").
 
 # Instruction-count probe for callgrind (see the file's header); built with the benchmarks.
 if(COCARRY_BUILD_BENCHMARKS)

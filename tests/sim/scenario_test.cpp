@@ -53,7 +53,7 @@ TEST(SimScenario, ErrorsNameKeyAndLine) {
   EXPECT_EQ(error_of("name: x\n"), "bad.yaml:1: missing key 'duration'");
   EXPECT_EQ(error_of("duration: 5\nobject:\n  kind: sofa\n"),
             "bad.yaml:3: key 'object.kind': unknown object 'sofa' (box, stretcher, bucket, pipe, table)");
-  EXPECT_EQ(error_of("duration: -1\n"), "bad.yaml:1: key 'duration': must be > 0");
+  EXPECT_EQ(error_of("duration: -1\n"), "bad.yaml:1: key 'duration': must be in (0, 3600], got -1");
   EXPECT_EQ(error_of("duration: 5\nhuman:\n  behaviour: leader\n"), "bad.yaml:3: 'human' needs an 'object' to hold");
   EXPECT_EQ(error_of("duration: 5\nplant:\n  noise:\n    seed: 1.5\n"), "bad.yaml:4: key 'plant.noise.seed': expected an integer");
   EXPECT_NE(error_of("duration: [1, 2\n").find("YAML syntax error"), std::string::npos);

@@ -4,7 +4,8 @@
 //   cocarry-model info --urdf F [--robot Y] [--repair-inertia]
 //   cocarry-model dynamics --urdf F [--robot Y] [--repair-inertia] --state S.json
 // S.json: {"q": [nq numbers], "v": [nv numbers]} (v optional, zero by default).
-// Output: JSON on stdout. Exit status 0 ok, 1 invalid robot or state (message on stderr), 2 usage.
+// Output: JSON on stdout. Exit status (docs/model.md "cocarry-model"): 0 ok, 1 invalid robot,
+// state or a non-finite result (one message on stderr), 2 usage (the message names the option).
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "fw/model/algorithms.hpp"
+#include "toolchain/common/host_io.hpp"
 #include "toolchain/modelc/robot_description.hpp"
 #include "toolchain/modelc/runtime_tables.hpp"
 
@@ -26,11 +28,19 @@ constexpr int kMaxFrames = 512;
 using RuntimeModel = model::Model<double, kMaxBodies, kMaxFrames>;
 using RuntimeData = model::Data<double, kMaxBodies, kMaxFrames>;
 
-int usage() {
-  std::fprintf(stderr,
+constexpr int kExitOk = 0, kExitInvalid = 1, kExitUsage = 2;
+
+void print_usage(FILE* f) {
+  std::fprintf(f,
                "usage: cocarry-model info --urdf F [--robot Y] [--repair-inertia]\n"
-               "       cocarry-model dynamics --urdf F [--robot Y] [--repair-inertia] --state S.json\n");
-  return 2;
+               "       cocarry-model dynamics --urdf F [--robot Y] [--repair-inertia] --state S.json\n"
+               "exit status: 0 ok, 1 invalid robot, state or non-finite result, 2 bad usage\n");
+}
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "cocarry-model: %s\n", message.c_str());
+  print_usage(stderr);
+  return kExitUsage;
 }
 
 std::string num(double x) {
@@ -40,14 +50,7 @@ std::string num(double x) {
   return buf;
 }
 
-std::string str(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
+std::string str(const std::string& s) { return hostio::json_string(s); }
 
 template <typename V>
 std::string vec(const V& v, int n) {
@@ -108,9 +111,19 @@ bool read_vector(const YAML::Node& n, int size, RuntimeModel::ConfigVector& out,
     error = std::string("'") + key + "' must be a list of " + std::to_string(size) + " numbers";
     return false;
   }
-  for (int i = 0; i < size; ++i) out[i] = n[static_cast<size_t>(i)].as<double>();
+  for (int i = 0; i < size; ++i) {
+    const YAML::Node e = n[static_cast<size_t>(i)];
+    std::string why;
+    double v = 0;
+    if (!e.IsScalar() || !hostio::parse_number(e.Scalar(), hostio::Range::any(), v, why)) {
+      error = std::string(key) + "[" + std::to_string(i) + "]: " + (e.IsScalar() ? why : "expected a number");
+      return false;
+    }
+    out[i] = v;
+  }
   return true;
 }
+
 
 int run_dynamics(const modelc::RobotDescription& d, const std::string& state_file) {
   modelc::RuntimeTables t;
@@ -126,8 +139,17 @@ int run_dynamics(const modelc::RobotDescription& d, const std::string& state_fil
   RuntimeModel::ConfigVector q = RuntimeModel::ConfigVector::Zero();
   RuntimeModel::ConfigVector vbuf = RuntimeModel::ConfigVector::Zero();
   std::string error;
+  std::string text;
+  if (!hostio::read_text_file(state_file, text, error, std::size_t{1} << 20)) {
+    std::fprintf(stderr, "cocarry-model: --state %s\n", error.c_str());
+    return kExitInvalid;
+  }
   try {
-    const YAML::Node root = YAML::LoadFile(state_file);  // JSON is YAML
+    const YAML::Node root = YAML::Load(text);  // JSON is YAML
+    if (!root.IsMap()) throw std::runtime_error("expected an object {\"q\": [...], \"v\": [...]}");
+    for (const auto& kv : root)
+      if (!kv.first.IsScalar() || (kv.first.Scalar() != "q" && kv.first.Scalar() != "v"))
+        throw std::runtime_error("unknown key (expected q and v)");
     if (!read_vector(root["q"], m.nq, q, error, "q")) throw std::runtime_error(error);
     if (root["v"] && !read_vector(root["v"], m.nv, vbuf, error, "v")) throw std::runtime_error(error);
   } catch (const std::exception& e) {
@@ -148,6 +170,12 @@ int run_dynamics(const modelc::RobotDescription& d, const std::string& state_fil
   const Eigen::VectorXd g = model::gravity_torques(m, data, q).head(nv);
   model::forward_kinematics(m, data, q);
   model::update_frame_placements(m, data);
+  bool finite = com.allFinite() && vcom.allFinite() && M.allFinite() && nle.allFinite() && g.allFinite();
+  for (int f = 0; f < m.nframes; ++f) finite = finite && data.opf[f].allFinite() && data.oRf[f].allFinite();
+  if (!finite) {
+    std::fprintf(stderr, "cocarry-model: %s: the state gives non-finite dynamics (values too large?)\n", state_file.c_str());
+    return kExitInvalid;
+  }
   std::printf("{\n  \"robot\": %s,\n  \"nq\": %d,\n  \"nv\": %d,\n  \"mass\": %s,\n  \"com\": %s,\n  \"com_velocity\": %s,\n",
               str(d.name).c_str(), m.nq, nv, num(data.mass).c_str(), vec(com, 3).c_str(), vec(vcom, 3).c_str());
   std::printf("  \"M\": [\n");
@@ -166,34 +194,47 @@ int run_dynamics(const modelc::RobotDescription& d, const std::string& state_fil
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage();
-  const std::string command = argv[1];
-  std::string urdf, yaml, state;
+  hostio::Options o(argc, argv, 1);
+  std::string command, urdf, yaml, state, a;
+  if (!o.next(command)) return usage_error("missing command (info or dynamics)");
+  if (command == "--help" || command == "-h") {
+    print_usage(stdout);
+    return kExitOk;
+  }
+  if (command != "info" && command != "dynamics") return usage_error("unknown command '" + command + "' (info or dynamics)");
   modelc::LoadOptions options;
-  for (int i = 2; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--urdf") && i + 1 < argc) {
-      urdf = argv[++i];
-    } else if (!std::strcmp(argv[i], "--robot") && i + 1 < argc) {
-      yaml = argv[++i];
-    } else if (!std::strcmp(argv[i], "--state") && i + 1 < argc) {
-      state = argv[++i];
-    } else if (!std::strcmp(argv[i], "--repair-inertia")) {
+  while (o.next(a)) {
+    if (a == "--urdf") {
+      if (!o.value(a, urdf)) return usage_error(o.error());
+    } else if (a == "--robot") {
+      if (!o.value(a, yaml)) return usage_error(o.error());
+    } else if (a == "--state") {
+      if (!o.value(a, state)) return usage_error(o.error());
+    } else if (a == "--repair-inertia") {
       options.repair_inertia = true;
     } else {
-      return usage();
+      o.unknown(a);
+      return usage_error(o.error());
     }
   }
-  if ((command != "info" && command != "dynamics") || (urdf.empty() && yaml.empty())) return usage();
-  if (command == "dynamics" && state.empty()) return usage();
+  if (urdf.empty() && yaml.empty()) return usage_error("needs --urdf F or --robot Y");
+  if (command == "dynamics" && state.empty()) return usage_error("dynamics needs --state S.json");
+  if (command == "info" && !state.empty()) return usage_error("--state is only read by dynamics");
   modelc::RobotDescription d;
-  const modelc::LoadResult r = urdf.empty() ? modelc::load_robot(yaml, d, options) : modelc::load_urdf(urdf, yaml, d, options);
+  modelc::LoadResult r;
+  try {
+    r = urdf.empty() ? modelc::load_robot(yaml, d, options) : modelc::load_urdf(urdf, yaml, d, options);
+  } catch (const std::exception& e) {  // a library exception the front end did not expect
+    r.ok = false;
+    r.error = (urdf.empty() ? yaml : urdf) + ": cannot load: " + e.what();
+  }
   if (!r.ok) {
     std::fprintf(stderr, "cocarry-model: error: %s\n", r.error.c_str());
-    return 1;
+    return kExitInvalid;
   }
   if (command == "info") {
     print_info(d);
-    return 0;
+    return kExitOk;
   }
   return run_dynamics(d, state);
 }

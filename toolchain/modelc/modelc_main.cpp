@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "toolchain/common/host_io.hpp"
 #include "toolchain/modelc/generate_header.hpp"
 #include "toolchain/modelc/robot_description.hpp"
 #include "toolchain/modelc/runtime_tables.hpp"
@@ -46,17 +47,33 @@ int main(int argc, char** argv) {
   cocarry::modelc::make_tables(d, t);
   const std::string text = cocarry::modelc::generate_header(
       d, t, std::filesystem::path(yaml).filename().string() + " (" + std::filesystem::path(d.urdf_file).filename().string() + ")");
-  std::filesystem::create_directories(std::filesystem::path(out).parent_path());
-  const std::string tmp = out + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) {
-      std::fprintf(stderr, "cocarry-modelc: cannot write %s\n", tmp.c_str());
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(out).parent_path(), ec);
+  std::string why;
+  if (!cocarry::hostio::check_output_file(out, why)) {
+    std::fprintf(stderr, "cocarry-modelc: --out %s\n", why.c_str());
+    return 2;
+  }
+  // Unchanged header: left untouched, so a rebuild of the model compiler does not rebuild the
+  // firmware (Ninja restats custom command outputs).
+  std::string old;
+  if (!cocarry::hostio::read_text_file(out, old, why) || old != text) {
+    const std::string tmp = out + ".tmp";
+    {
+      std::ofstream f(tmp);
+      f << text;
+      f.close();
+      if (!f) {
+        std::fprintf(stderr, "cocarry-modelc: cannot write %s\n", tmp.c_str());
+        return 2;
+      }
+    }
+    std::filesystem::rename(tmp, out, ec);
+    if (ec) {
+      std::fprintf(stderr, "cocarry-modelc: cannot write %s: %s\n", out.c_str(), ec.message().c_str());
       return 2;
     }
   }
-  std::filesystem::rename(tmp, out);
   if (!depfile.empty()) {
     // Make-style dependency file: the header depends on every input the front end read.
     std::ofstream f(depfile);

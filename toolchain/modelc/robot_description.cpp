@@ -19,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "toolchain/common/host_io.hpp"
 #include "toolchain/modelc/urdf_prescan.hpp"
 
 namespace cocarry::modelc {
@@ -172,9 +173,14 @@ bool parse_origin(const TiXmlElement* e, Placement& x) {
 
 /// rsdf: <planar_surface|gripper_surface name link><origin/><points>...</points></...>.
 LoadResult load_rsdf(const std::string& file, std::vector<ContactSurface>& out) {
-  TiXmlDocument doc(file.c_str());
-  if (!doc.LoadFile()) return fail(file, "file", "rsdf-parse", std::string("cannot parse: ") + doc.ErrorDesc());
+  std::string text;
+  const LoadResult rd = read_xml_file(file, text, "rsdf-parse");
+  if (!rd.ok) return rd;
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error()) return fail(file, "file", "rsdf-parse", std::string("cannot parse: ") + doc.ErrorDesc());
   const TiXmlElement* root = doc.RootElement();
+  if (root == nullptr) return fail(file, "file", "rsdf-parse", "no root element");
   for (const TiXmlElement* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Value();
     if (tag != "planar_surface" && tag != "gripper_surface") continue;
@@ -224,11 +230,14 @@ struct YamlRobot {
 
 LoadResult parse_yaml(const std::string& file, YamlRobot& y) {
   YAML::Node root;
+  std::string text, error;
+  if (!hostio::read_text_file(file, text, error, kMaxUrdfBytes)) return fail(file, "file", "yaml-parse", error);
   try {
-    root = YAML::LoadFile(file);
+    root = YAML::Load(text);
   } catch (const std::exception& e) {
     return fail(file, "file", "yaml-parse", e.what());
   }
+  if (!root.IsMap()) return fail(file, "file", "yaml-parse", "a robot description is a mapping (name, urdf, rsdf, joints, ...)");
   // Resolve symlinks first: "../" in the YAML is relative to where the file really is.
   std::error_code ec;
   const fs::path dir = fs::weakly_canonical(fs::path(file), ec).parent_path();
@@ -287,9 +296,17 @@ bool is_identifier(const std::string& s) {
 LoadResult build(const std::string& urdf_file, const std::string& yaml_file, const YamlRobot& y, RobotDescription& out,
                  const LoadOptions& options) {
   PrescanResult pre;
-  LoadResult r = prescan_urdf(urdf_file, pre);
+  std::string urdf_text;
+  LoadResult r = read_xml_file(urdf_file, urdf_text);
   if (!r.ok) return r;
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_file);
+  r = prescan_urdf_text(urdf_file, urdf_text, pre);
+  if (!r.ok) return r;
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(urdf_text);  // the same bytes the pre-scan checked
+  } catch (const std::exception& e) {
+    return fail(urdf_file, "file", "urdf-parse", std::string("urdfdom: ") + e.what());
+  }
   if (!model) return fail(urdf_file, "file", "urdf-parse", "urdfdom refused the file");
 
   RobotDescription d;

@@ -2,12 +2,15 @@
 
 #include <tinyxml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "toolchain/common/host_io.hpp"
 
 namespace cocarry::modelc {
 namespace {
@@ -41,11 +44,59 @@ bool finite_element(const TiXmlElement* e, std::initializer_list<const char*> at
   return true;
 }
 
+/// Deepest element nesting of an XML text, by a conservative scan of '<' (comments and CDATA
+/// skipped; a '<' inside an attribute value can only make the estimate larger).
+int xml_depth(const std::string& t) {
+  int depth = 0, max_depth = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] != '<') continue;
+    if (t.compare(i, 4, "<!--") == 0) {
+      const std::size_t e = t.find("-->", i + 4);
+      if (e == std::string::npos) break;
+      i = e + 2;
+      continue;
+    }
+    if (t.compare(i, 9, "<![CDATA[") == 0) {
+      const std::size_t e = t.find("]]>", i + 9);
+      if (e == std::string::npos) break;
+      i = e + 2;
+      continue;
+    }
+    if (i + 1 < t.size() && (t[i + 1] == '?' || t[i + 1] == '!')) continue;
+    if (i + 1 < t.size() && t[i + 1] == '/') {
+      --depth;
+      continue;
+    }
+    const std::size_t close = t.find('>', i);
+    const bool empty_element = close != std::string::npos && close > i && t[close - 1] == '/';
+    if (!empty_element) max_depth = std::max(max_depth, ++depth);
+    else max_depth = std::max(max_depth, depth + 1);
+  }
+  return max_depth;
+}
+
 }  // namespace
 
+LoadResult read_xml_file(const std::string& file, std::string& text, const std::string& rule) {
+  std::string error;
+  if (!hostio::read_text_file(file, text, error, kMaxUrdfBytes)) return fail(file, "file", rule, error);
+  if (text.find('\0') != std::string::npos) return fail(file, "file", rule, "not a text file (contains NUL bytes)");
+  if (xml_depth(text) > kMaxXmlDepth)
+    return fail(file, "file", rule, "elements nested deeper than " + std::to_string(kMaxXmlDepth) + " levels");
+  return LoadResult{true, "", ""};
+}
+
 LoadResult prescan_urdf(const std::string& file, PrescanResult& out) {
-  TiXmlDocument doc(file.c_str());
-  if (!doc.LoadFile()) return fail(file, "file", "urdf-parse", std::string("cannot read or parse XML: ") + doc.ErrorDesc());
+  std::string text;
+  const LoadResult r = read_xml_file(file, text);
+  if (!r.ok) return r;
+  return prescan_urdf_text(file, text, out);
+}
+
+LoadResult prescan_urdf_text(const std::string& file, const std::string& text, PrescanResult& out) {
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error()) return fail(file, "file", "urdf-parse", std::string("cannot parse XML: ") + doc.ErrorDesc());
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || std::string(robot->Value()) != "robot") return fail(file, "file", "urdf-parse", "no <robot> element");
   PrescanResult pre;
@@ -67,6 +118,7 @@ LoadResult prescan_urdf(const std::string& file, PrescanResult& out) {
         return fail(file, what, "moving-link-inertia", "<inertial> needs <mass> and <inertia>");
     }
   }
+  if (pre.link_order.empty()) return fail(file, "file", "urdf-parse", "the robot has no <link>");
   std::map<std::string, std::string> parent_of;             // child link -> joint
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> children;  // link -> (joint, child)
   std::map<std::string, bool> moving;

@@ -3,6 +3,7 @@
 // the file's own link and joint order (urdfdom's maps are alphabetical).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,18 @@ struct PrescanResult {
   std::vector<std::string> topological_moving_joints; ///< moving joints, depth-first from the root, file order among siblings
 };
 
+/// Largest URDF / rsdf read (JVRC-1's URDF is 44 kB) and deepest element nesting accepted: TinyXML
+/// and urdfdom parse recursively, so a deeply nested file would overflow the stack.
+inline constexpr std::size_t kMaxUrdfBytes = std::size_t{8} << 20;
+inline constexpr int kMaxXmlDepth = 64;
+
+/// Reads an XML file for the front end: a regular file of at most kMaxUrdfBytes, text (no NUL),
+/// nested at most kMaxXmlDepth deep. On failure returns the error (rule "urdf-parse" or `rule`).
+LoadResult read_xml_file(const std::string& file, std::string& text, const std::string& rule = "urdf-parse");
+
+/// Pre-scans the URDF text read from `file` (messages name `file`).
+LoadResult prescan_urdf_text(const std::string& file, const std::string& text, PrescanResult& out);
+/// read_xml_file + prescan_urdf_text.
 LoadResult prescan_urdf(const std::string& file, PrescanResult& out);
 
 }  // namespace cocarry::modelc

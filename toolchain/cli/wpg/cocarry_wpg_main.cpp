@@ -4,8 +4,9 @@
 // Defaults reproduce the spec's experiments: the force builds up over --ramp (4 s), and a
 // standing leader tracks its reference with damping only (K = 0, Fig. 6: the CoM must lean
 // against the pull, which a stiffness back to the start position would resist).
-// Exit status: 0 every plan ok; 1 init or output failure; 2 bad arguments (with a message);
-// 3 the run finished but some plan was not ok (recovery, infeasible, ...: see status_counts).
+// Exit status (docs/wpg.md "cocarry-wpg"): 0 every plan ok; 1 init failure or output folder not
+// writable (checked before the run); 2 bad arguments (the message names the option); 3 the run
+// finished but some plan was not ok (recovery, infeasible, ...: see status_counts).
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -18,76 +19,36 @@
 #include <vector>
 
 #include "toolchain/cli/wpg/walk_runner.hpp"
+#include "toolchain/common/host_io.hpp"
 
 namespace w = cocarry::wpg;
 namespace wt = cocarry::wpg::tools;
 
 namespace {
 
-int usage() {
+constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2, kExitPlansNotOk = 3;
+
+int usage(const std::string& message = "") {
+  if (!message.empty()) std::fprintf(stderr, "cocarry-wpg: %s\n", message.c_str());
   std::fprintf(stderr,
                "usage: cocarry-wpg --mode standard|leader|leader_wrench|follower [--force fx,fy,fz]\n"
                "                   [--velocity vx] [--duration s] [--stand] [--ramp s] [--stiffness k]\n"
                "                   --out DIR\n"
                "  --ramp s       the force grows linearly to its value over s seconds (default 4; 0: step)\n"
                "  --stiffness k  leader tracking stiffness K [1/s^2], both axes (default: 0 with --stand,\n"
-               "                 else the mode's default)\n");
-  return 2;
+               "                 else the mode's default)\n"
+               "  --duration s   in (0, 600]; --velocity and --force within the generator's limits\n"
+               "exit status: 0 every plan ok, 1 init failure or output not writable (checked before the run),\n"
+               "             2 bad arguments (the message names the option), 3 some plan was not ok\n");
+  return kExitUsage;
 }
 
 w::Wpg<double> g_wpg;  // static storage (about 10 MB: 16 QP slots of n = 102)
 
 constexpr double kMaxDurationS = 600.0;  ///< the log holds every 5 ms sample in memory (~60 MB per 10 min)
 
-/// Whole-string finite number, else false (and a message naming the option).
-bool parse_number(const char* opt, const char* text, double& out) {
-  if (text == nullptr) {
-    std::fprintf(stderr, "cocarry-wpg: %s needs a value\n", opt);
-    return false;
-  }
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-    std::fprintf(stderr, "cocarry-wpg: %s: '%s' is not a finite number\n", opt, text);
-    return false;
-  }
-  out = v;
-  return true;
-}
-
-/// "fx,fy,fz": three finite numbers, nothing else.
-bool parse_force(const char* text, double& fx, double& fy, double& fz) {
-  if (text == nullptr) {
-    std::fprintf(stderr, "cocarry-wpg: --force needs fx,fy,fz\n");
-    return false;
-  }
-  double v[3];
-  const char* p = text;
-  for (int i = 0; i < 3; ++i) {
-    char* end = nullptr;
-    errno = 0;
-    v[i] = std::strtod(p, &end);
-    const char want = i < 2 ? ',' : '\0';
-    if (end == p || *end != want || errno == ERANGE || !std::isfinite(v[i])) {
-      std::fprintf(stderr, "cocarry-wpg: --force: '%s' is not three finite numbers fx,fy,fz\n", text);
-      return false;
-    }
-    p = end + 1;
-  }
-  fx = v[0];
-  fy = v[1];
-  fz = v[2];
-  return true;
-}
-
 /// JSON number, or null when not finite (JSON has no nan / inf).
-std::string json_number(double v, const char* fmt = "%.6f") {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
+std::string json_number(double v, const char* fmt = "%.6f") { return cocarry::hostio::json_number(v, fmt); }
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -103,72 +64,66 @@ int main(int argc, char** argv) {
   double fx = 0, fy = 0, fz = 0, vx = 0.1, duration = 20.0;
   bool stand = false;
   double ramp_s = 4.0, stiffness = -1.0;  // stiffness < 0: default
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+  namespace hio = cocarry::hostio;
+  hio::Options o(argc, argv, 1);
+  std::string a;
+  while (o.next(a)) {
     if (a == "--mode") {
-      const char* v = next();
-      if (!v) return usage();
-      mode_s = v;
+      if (!o.value(a, mode_s)) return usage(o.error());
     } else if (a == "--force") {
-      if (!parse_force(next(), fx, fy, fz)) return usage();
+      std::string text, why;
+      std::vector<double> f;
+      if (!o.value(a, text)) return usage(o.error());
+      if (!hio::parse_number_list(text, ',', 3, hio::Range::any(), f, why)) return usage("--force: " + why + " (fx,fy,fz)");
+      fx = f[0];
+      fy = f[1];
+      fz = f[2];
     } else if (a == "--velocity") {
-      if (!parse_number("--velocity", next(), vx)) return usage();
+      if (!o.number(a, hio::Range::any(), vx)) return usage(o.error());
     } else if (a == "--duration") {
-      if (!parse_number("--duration", next(), duration)) return usage();
-      if (!(duration > 0 && duration <= kMaxDurationS)) {
-        std::fprintf(stderr, "cocarry-wpg: --duration must be in (0, %.0f] s\n", kMaxDurationS);
-        return usage();
-      }
+      if (!o.number(a, hio::Range::positive(kMaxDurationS), duration)) return usage(o.error());
     } else if (a == "--ramp") {
-      if (!parse_number("--ramp", next(), ramp_s)) return usage();
-      if (!(ramp_s >= 0)) {
-        std::fprintf(stderr, "cocarry-wpg: --ramp must be >= 0\n");
-        return usage();
-      }
+      if (!o.number(a, hio::Range::non_negative(kMaxDurationS), ramp_s)) return usage(o.error());
     } else if (a == "--stiffness") {
-      if (!parse_number("--stiffness", next(), stiffness)) return usage();
-      if (!(stiffness >= 0)) {
-        std::fprintf(stderr, "cocarry-wpg: --stiffness must be >= 0\n");
-        return usage();
-      }
+      if (!o.number(a, hio::Range::non_negative(1e4), stiffness)) return usage(o.error());
     } else if (a == "--stand") {
       stand = true;
     } else if (a == "--out") {
-      const char* v = next();
-      if (!v) return usage();
-      out = v;
+      if (!o.value(a, out)) return usage(o.error());
+    } else if (a == "--help" || a == "-h") {
+      usage();
+      return kExitOk;
     } else {
-      std::fprintf(stderr, "cocarry-wpg: unknown argument '%s'\n", a.c_str());
-      return usage();
+      o.unknown(a);
+      return usage(o.error());
     }
   }
   std::map<std::string, w::Mode> modes = {{"standard", w::Mode::kStandard},
                                           {"leader", w::Mode::kLeader},
                                           {"leader_wrench", w::Mode::kLeaderWithWrench},
                                           {"follower", w::Mode::kFollower}};
-  if (!modes.count(mode_s)) {
-    std::fprintf(stderr, "cocarry-wpg: --mode must be standard, leader, leader_wrench or follower\n");
-    return usage();
-  }
-  if (out.empty()) {
-    std::fprintf(stderr, "cocarry-wpg: --out DIR is required\n");
-    return usage();
-  }
+  if (mode_s.empty()) return usage("--mode is required (standard, leader, leader_wrench or follower)");
+  if (!modes.count(mode_s)) return usage("--mode: '" + mode_s + "' is not standard, leader, leader_wrench or follower");
+  if (out.empty()) return usage("--out DIR is required");
   // The same limits the generator applies (Settings: max_velocity, max_force), checked up front.
   const w::Settings<double> limits{};
   if (std::abs(vx) > limits.max_velocity) {
-    std::fprintf(stderr, "cocarry-wpg: |--velocity| must be <= %.2f m/s\n", limits.max_velocity);
-    return usage();
+    char b[96];
+    std::snprintf(b, sizeof b, "--velocity: %g is beyond +-%.2f m/s", vx, limits.max_velocity);
+    return usage(b);
   }
   if (std::abs(fx) > limits.max_force || std::abs(fy) > limits.max_force || std::abs(fz) > limits.max_force) {
-    std::fprintf(stderr, "cocarry-wpg: each --force component must be within +-%.0f N\n", limits.max_force);
-    return usage();
+    char b[96];
+    std::snprintf(b, sizeof b, "--force: each component must be within +-%.0f N", limits.max_force);
+    return usage(b);
   }
   const w::Mode mode = modes[mode_s];
-  if (::mkdir(out.c_str(), 0755) != 0 && errno != EEXIST) {
-    std::fprintf(stderr, "cannot create %s\n", out.c_str());
-    return 1;
+  {
+    std::string why;  // before the run: an unwritable --out is not found out after it
+    if (!hio::prepare_output_dir(out, why)) {
+      std::fprintf(stderr, "cocarry-wpg: --out %s\n", why.c_str());
+      return kExitFailure;
+    }
   }
 
   wt::WalkScenario sc;
@@ -188,15 +143,15 @@ int main(int argc, char** argv) {
   };
   const wt::WalkLog log = wt::run_walk(sc, g_wpg);
   if (log.init_status != w::WpgStatus::kOk) {
-    std::fprintf(stderr, "init failed: %s\n", w::to_string(log.init_status));
-    return 1;
+    std::fprintf(stderr, "cocarry-wpg: init failed: %s\n", w::to_string(log.init_status));
+    return kExitFailure;
   }
 
   const std::string csv_path = out + "/wpg.csv";
   FILE* csv = std::fopen(csv_path.c_str(), "w");
   if (!csv) {
-    std::fprintf(stderr, "cannot write %s\n", csv_path.c_str());
-    return 1;
+    std::fprintf(stderr, "cocarry-wpg: cannot write %s\n", csv_path.c_str());
+    return kExitFailure;
   }
   std::fprintf(csv,
                "t,com_x,com_y,com_z,vel_x,vel_y,acc_x,acc_y,zmp_x,zmp_y,zmp_margin,phase,left_x,left_y,left_yaw,"
@@ -214,7 +169,10 @@ int main(int argc, char** argv) {
                  has_next ? r.next_steps[0].pose.y : 0.0, r.swing.pos.x(), r.swing.pos.y(), r.swing.pos.z(),
                  s.force.x(), s.force.y(), s.force.z(), w::to_string(r.plan_status), s.zmp_margin_applied);
   }
-  std::fclose(csv);
+  if (std::fclose(csv) != 0) {
+    std::fprintf(stderr, "cocarry-wpg: cannot write %s\n", csv_path.c_str());
+    return kExitFailure;
+  }
 
   // Summary.
   const auto& first = log.samples.front().ref;
@@ -237,9 +195,12 @@ int main(int argc, char** argv) {
   }
   const std::string json_path = out + "/summary.json";
   FILE* js = std::fopen(json_path.c_str(), "w");
-  if (!js) return 1;
-  std::fprintf(js, "{\n  \"mode\": \"%s\",\n  \"duration_s\": %.3f,\n  \"force\": [%.3f, %.3f, %.3f],\n", mode_s.c_str(),
-               duration, fx, fy, fz);
+  if (!js) {
+    std::fprintf(stderr, "cocarry-wpg: cannot write %s\n", json_path.c_str());
+    return kExitFailure;
+  }
+  std::fprintf(js, "{\n  \"mode\": %s,\n  \"duration_s\": %.3f,\n  \"force\": [%.3f, %.3f, %.3f],\n",
+               hio::json_string(mode_s).c_str(), duration, fx, fy, fz);
   std::fprintf(js, "  \"ramp_s\": %.3f,\n  \"lead_stiffness\": %.4f,\n", ramp_s, sc.settings.lead_stiffness[0]);
   std::fprintf(js, "  \"velocity_ref\": %.4f,\n  \"mean_velocity\": %s,\n  \"min_zmp_margin\": %s,\n",
                sc.velocity.x(), json_number(mean_v).c_str(), json_number(min_margin).c_str());
@@ -249,18 +210,21 @@ int main(int argc, char** argv) {
                json_number(last.com_pos.y()).c_str());
   bool firstc = true;
   for (const auto& kv : counts) {
-    std::fprintf(js, "%s\"%s\": %d", firstc ? "" : ", ", kv.first.c_str(), kv.second);
+    std::fprintf(js, "%s%s: %d", firstc ? "" : ", ", hio::json_string(kv.first).c_str(), kv.second);
     firstc = false;
   }
   std::fprintf(js, "},\n  \"plans\": %zu,\n  \"plans_not_ok\": %d,\n  \"max_qp_iterations\": %d,\n",
                log.plans.size(), not_ok, max_it);
   std::fprintf(js, "  \"tick_us\": {\"median\": %.2f, \"p99\": %.2f, \"max\": %.2f}\n}\n", percentile(micros, 0.5),
                percentile(micros, 0.99), micros.empty() ? 0.0 : *std::max_element(micros.begin(), micros.end()));
-  std::fclose(js);
+  if (std::fclose(js) != 0) {
+    std::fprintf(stderr, "cocarry-wpg: cannot write %s\n", json_path.c_str());
+    return kExitFailure;
+  }
   std::printf("wrote %s and %s\n", csv_path.c_str(), json_path.c_str());
   if (not_ok > 0) {
     std::fprintf(stderr, "cocarry-wpg: %d of %zu plans were not ok (see status_counts)\n", not_ok, log.plans.size());
-    return 3;
+    return kExitPlansNotOk;
   }
-  return 0;
+  return kExitOk;
 }

@@ -1,0 +1,2 @@
+name: "arm\"; rm -rf"
+urdf: ok.urdf

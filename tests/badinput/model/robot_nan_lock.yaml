@@ -1,0 +1,4 @@
+name: arm
+urdf: ok.urdf
+joints: [shoulder]
+locked: {wrist: .nan}

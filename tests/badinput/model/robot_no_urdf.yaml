@@ -1,0 +1,2 @@
+name: arm
+joints: [shoulder]

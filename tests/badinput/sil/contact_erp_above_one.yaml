@@ -1,0 +1,3 @@
+duration: 2
+plant:
+  contact_erp: 2

@@ -1,0 +1,3 @@
+name: a
+duration: 2
+duration: 3

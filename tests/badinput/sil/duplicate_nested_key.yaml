@@ -1,0 +1,4 @@
+duration: 2
+robot:
+  yaw: 0
+  yaw: 1

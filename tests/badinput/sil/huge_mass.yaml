@@ -1,0 +1,4 @@
+duration: 2
+object:
+  kind: box
+  mass: 1e300

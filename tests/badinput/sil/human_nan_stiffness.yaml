@@ -1,0 +1,5 @@
+duration: 2
+object:
+  kind: stretcher
+human:
+  stiffness: .nan

@@ -1,0 +1,3 @@
+duration: 2
+human:
+  behaviour: leader

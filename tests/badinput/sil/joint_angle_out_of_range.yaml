@@ -1,0 +1,3 @@
+duration: 2
+robot:
+  posture: {R_KNEE: 100}

@@ -1,0 +1,3 @@
+duration: 2
+plant:
+  latency_ticks: 2.5

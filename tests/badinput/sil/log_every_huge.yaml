@@ -1,0 +1,3 @@
+duration: 2
+log:
+  every_ticks: 1e300

@@ -1,0 +1,6 @@
+name: bad
+duration: 2.0
+controller:
+  kind: firmware
+  modes:
+    - {t: 0, behaviour: lead, vx: 5}

@@ -1,0 +1,2 @@
+name: ''
+duration: 2

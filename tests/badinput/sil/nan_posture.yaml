@@ -1,0 +1,3 @@
+duration: 2.0
+robot:
+  posture: {R_KNEE: .NaN}

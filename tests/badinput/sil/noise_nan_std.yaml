@@ -1,0 +1,4 @@
+duration: 2
+plant:
+  noise:
+    gyro_std: .nan

@@ -1,0 +1,3 @@
+duration: 2
+robot:
+  position: [1e9, 0]

@@ -1,0 +1,3 @@
+duration: 2
+robot:
+  position: [0, 0, 0]

@@ -1,0 +1,3 @@
+duration: 2
+plant:
+  solver_iterations: 1e12

@@ -1,0 +1,3 @@
+duration: 2
+plant:
+  collision_shapes: spheres

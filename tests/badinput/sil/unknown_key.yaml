@@ -1,0 +1,2 @@
+duration: 2
+durashun: 3

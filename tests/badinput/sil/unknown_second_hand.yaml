@@ -1,0 +1,5 @@
+duration: 2
+object:
+  kind: box
+  grasp:
+    second_hand: glue
