@@ -231,7 +231,10 @@ struct YamlRobot {
 LoadResult parse_yaml(const std::string& file, YamlRobot& y) {
   YAML::Node root;
   std::string text, error;
-  if (!hostio::read_text_file(file, text, error, kMaxUrdfBytes)) return fail(file, "file", "yaml-parse", error);
+  if (!hostio::read_text_file(file, text, error, kMaxUrdfBytes)) {
+    if (error.rfind(file + ": ", 0) == 0) error.erase(0, file.size() + 2);  // the message names the file once
+    return fail(file, "file", "yaml-parse", error);
+  }
   try {
     root = YAML::Load(text);
   } catch (const std::exception& e) {

@@ -79,8 +79,15 @@ int xml_depth(const std::string& t) {
 
 LoadResult read_xml_file(const std::string& file, std::string& text, const std::string& rule) {
   std::string error;
-  if (!hostio::read_text_file(file, text, error, kMaxUrdfBytes)) return fail(file, "file", rule, error);
+  if (!hostio::read_text_file(file, text, error, kMaxUrdfBytes)) {
+    if (error.rfind(file + ": ", 0) == 0) error.erase(0, file.size() + 2);  // the message names the file once
+    return fail(file, "file", rule, error);
+  }
   if (text.find('\0') != std::string::npos) return fail(file, "file", rule, "not a text file (contains NUL bytes)");
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return fail(file, "file", rule, "empty file");
+  if (text[first] != '<' && text.compare(first, 3, "\xEF\xBB\xBF") != 0)
+    return fail(file, "file", rule, "not XML (does not start with '<')");
   if (xml_depth(text) > kMaxXmlDepth)
     return fail(file, "file", rule, "elements nested deeper than " + std::to_string(kMaxXmlDepth) + " levels");
   return LoadResult{true, "", ""};
