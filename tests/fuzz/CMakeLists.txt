@@ -105,9 +105,10 @@ endfunction()
 cocarry_fuzzer(scenario
   SOURCES fuzz_scenario.cpp ${S}/sim/runner/scenario.cpp ${S}/sim/objects/object_spec.cpp
           ${S}/sim/human/human_behaviour.cpp ${S}/toolchain/common/host_io.cpp
+          ${S}/sim/plant/servo_bank.cpp ${S}/sim/plant/multibody_builder.cpp  # the defaults of PlantSettings
   DEPS yaml-cpp PkgConfig::BULLET)
 cocarry_fuzzer(qp_file
-  SOURCES fuzz_qp_file.cpp ${S}/toolchain/cli/qp/qp_file.cpp ${S}/solvers/qp/dense_qp.cpp ${S}/toolchain/common/host_io.cpp)
+  SOURCES fuzz_qp_file.cpp ${S}/toolchain/cli/qp/qp_file.cpp ${S}/toolchain/common/host_io.cpp)  # the reader needs only the header-only Problem
 cocarry_fuzzer(urdf
   SOURCES fuzz_urdf.cpp ${S}/toolchain/modelc/robot_description.cpp ${S}/toolchain/modelc/urdf_prescan.cpp
           ${S}/toolchain/common/host_io.cpp

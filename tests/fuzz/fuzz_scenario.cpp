@@ -9,6 +9,12 @@
 
 #include "sim/runner/scenario.hpp"
 
+// PlantSettings' defaults name the JVRC-1 model folder (sim/plant/robot_description.cpp, which
+// pulls in the URDF front end): the loader never reads it, so the fuzzer links this stand-in.
+namespace cocarry::sim {
+std::string default_model_dir() { return "/nonexistent/jvrc1"; }
+}  // namespace cocarry::sim
+
 namespace {
 
 bool finite(const cocarry::sim::Scenario& s) {

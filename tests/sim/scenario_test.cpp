@@ -3,6 +3,9 @@
 
 #include <filesystem>
 
+#include <cmath>
+
+#include "sim/runner/runner.hpp"
 #include "sim/runner/scenario.hpp"
 
 using namespace cocarry::sim;
@@ -57,4 +60,56 @@ TEST(SimScenario, ErrorsNameKeyAndLine) {
   EXPECT_EQ(error_of("duration: 5\nhuman:\n  behaviour: leader\n"), "bad.yaml:3: 'human' needs an 'object' to hold");
   EXPECT_EQ(error_of("duration: 5\nplant:\n  noise:\n    seed: 1.5\n"), "bad.yaml:4: key 'plant.noise.seed': expected an integer");
   EXPECT_NE(error_of("duration: [1, 2\n").find("YAML syntax error"), std::string::npos);
+}
+
+// Issue #15: the loader refuses what used to run as nonsense (each line names key and line).
+TEST(SimScenario, RefusesNonFiniteOutOfRangeDuplicateAndIgnoredKeys) {
+  EXPECT_EQ(error_of("duration: 2\ncontroller:\n  kind: posture_hold\n  target: {R_KNEE: .nan}\n"),
+            "bad.yaml:4: key 'controller.target.R_KNEE': expected a finite number, got '.nan'");
+  EXPECT_EQ(error_of("duration: .inf\n"), "bad.yaml:1: key 'duration': expected a finite number, got '.inf'");
+  EXPECT_EQ(error_of("duration: 1e300\n"), "bad.yaml:1: key 'duration': must be in (0, 3600], got 1e300");
+  EXPECT_EQ(error_of("duration: 2\nobject:\n  kind: box\n  size: [0.3, -0.4, 0.3]\n"),
+            "bad.yaml:4: key 'object.size': must be in (0, 10], got -0.4");
+  EXPECT_EQ(error_of("duration: 2\nplant:\n  collision_shapes: spheres\n"),
+            "bad.yaml:3: key 'plant.collision_shapes': expected one of boxes, hulls, got 'spheres'");
+  EXPECT_EQ(error_of("duration: 2\nduration: 3\n"), "bad.yaml:2: duplicate key 'duration' (first on line 1)");
+  EXPECT_EQ(error_of("duration: 2\ncontroller:\n  kind: posture_hold\n  tuning: {dcm_gain: 1}\n"),
+            "bad.yaml:4: key 'controller.tuning': only read with controller.kind firmware (this scenario runs posture_hold)");
+  EXPECT_EQ(error_of("duration: 2\ncontroller:\n  kind: firmware\n  tuning: {dcm_gain: .nan}\n"),
+            "bad.yaml:4: key 'controller.tuning.dcm_gain': expected a finite number, got '.nan'");
+  EXPECT_EQ(error_of("duration: 2\ncontroller: {kind: posture_hold}\nguard: {cop_margin: .nan}\n"),
+            "bad.yaml:3: key 'guard.cop_margin': expected a finite number, got '.nan'");
+  EXPECT_EQ(error_of("duration: 2\nlog: {every_ticks: 1e300}\n"),
+            "bad.yaml:2: key 'log.every_ticks': must be in [1, 1000000], got 1e300");
+  EXPECT_EQ(error_of(""), "bad.yaml:1: empty scenario (no keys; 'duration' is required)");
+}
+
+TEST(SimScenario, DirectoryIsNamedAsSuch) {
+  Scenario s;
+  std::string err;
+  EXPECT_FALSE(load_scenario(COCARRY_SIM_SCENARIO_DIR, s, err));
+  EXPECT_EQ(err, std::string(COCARRY_SIM_SCENARIO_DIR) + ": is a directory, expected a file");
+}
+
+// Whatever the scenario's name or the run's figures, summary.json is valid JSON.
+TEST(SimScenario, SummaryJsonEscapesStringsAndWritesNonFiniteAsNull) {
+  Scenario sc;
+  std::string err;
+  ASSERT_TRUE(parse_scenario("name: 'say \"hi\"\\\\ now'\nduration: 1\n", "q.yaml", sc, err)) << err;
+  RunSummary s;
+  s.scenario = sc.name + "\n\x01";
+  s.controller = "posture_hold";
+  s.duration = NAN;
+  s.cop_edge_margin_min = INFINITY;
+  s.human_force_mean[1] = -INFINITY;
+  s.stop_reason = "tab\there";
+  const std::string j = s.to_json();
+  EXPECT_NE(j.find("\"scenario\": \"say \\\"hi\\\"\\\\\\\\ now\\n\\u0001\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"duration_s\": null"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"cop_edge_margin_min_m\": null"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"human_force_mean_N\": [0, null, 0]"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"stop_reason\": \"tab\\there\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"diverged\": false"), std::string::npos) << j;
+  EXPECT_EQ(j.find("nan"), std::string::npos) << j;
+  EXPECT_EQ(j.find("inf"), std::string::npos) << j;
 }
