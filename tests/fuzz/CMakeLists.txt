@@ -61,7 +61,7 @@ if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   # cocarry_fuzz_smoke(<fuzzer> <seed folders...>): 2000 runs from the seeds, new inputs into a scratch corpus.
   function(cocarry_fuzz_smoke name)
     set(corpus ${CMAKE_CURRENT_BINARY_DIR}/smoke_corpus/${name})
-    add_test(NAME fuzz_corpus_${name} COMMAND ${CMAKE_COMMAND} -E make_directory ${corpus})
+    add_test(NAME fuzz_corpus_${name} COMMAND sh -c "rm -rf '${corpus}' && mkdir -p '${corpus}'")
     add_test(NAME fuzz_smoke_${name}
              COMMAND ${_bin}/fuzz_${name} -runs=2000 -seed=1 -max_len=65536 -timeout=20 ${corpus} ${ARGN})
     set_tests_properties(fuzz_corpus_${name} PROPERTIES FIXTURES_SETUP fuzz_${name} LABELS "host;fuzz")
