@@ -15,7 +15,7 @@
 namespace {
 
 constexpr int kExitOk = 0, kExitFell = 1, kExitUsage = 2, kExitOutput = 3, kExitGuardStop = 4, kExitSafeStop = 5,
-              kExitDiverged = 6;
+              kExitDiverged = 6, kExitDegraded = 7;
 
 void print_usage(std::ostream& o) {
   o << "usage: cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S]\n"
@@ -27,7 +27,9 @@ void print_usage(std::ostream& o) {
        "exit status: 0 ok, 1 the robot fell, 2 bad usage, scenario or robot, 3 cannot write output,\n"
        "             4 stopped by the tip-over guard (the robot was being dragged over: summary.json stop_reason),\n"
        "             5 the firmware entered its safe stop (summary.json firmware.safe_stop_reason),\n"
-       "             6 the simulation diverged (non-finite plant state: summary.json diverged)\n";
+       "             6 the simulation diverged (non-finite plant state: summary.json diverged),\n"
+       "             7 the robot stayed up but the firmware ran degraded (WPG plans failed or the whole-body\n"
+       "               failure policy acted: summary.json firmware.plan_failures, controller_fault_ticks)\n";
 }
 
 int usage_error(const std::string& message) {
@@ -125,5 +127,13 @@ int main(int argc, char** argv) {
     return kExitDiverged;
   }
   if (s.stopped) std::cerr << "cocarry-sil: " << s.stop_reason << "\n";
-  return s.fell ? kExitFell : s.stopped ? kExitGuardStop : s.safe_stopped ? kExitSafeStop : kExitOk;
+  if (s.fell) return kExitFell;
+  if (s.stopped) return kExitGuardStop;
+  if (s.safe_stopped) return kExitSafeStop;
+  if (s.fw.plan_failures > 0 || s.fw.controller_fault_ticks > 0) {
+    std::cerr << "cocarry-sil: the firmware ran degraded: " << s.fw.plan_failures << " failed WPG plans, "
+              << s.fw.controller_fault_ticks << " ticks under the whole-body failure policy\n";
+    return kExitDegraded;
+  }
+  return kExitOk;
 }
