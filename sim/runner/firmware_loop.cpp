@@ -17,6 +17,20 @@ core::Nanoseconds ThreadCpuClock::now() const {
   return core::Nanoseconds(static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec));
 }
 
+exec::ExecSettings lockstep_exec_settings() {
+  // In lockstep the executive's clock is this thread's CPU time, and between two frames the same
+  // thread steps the plant: the watchdog's frame-to-frame gap would time Bullet, not the
+  // scheduler. On a shared virtual machine the thread's CPU time also absorbs the hypervisor's
+  // steal, which made a single 5 ms frame read > 10 ms of CPU time under load (a gross-overrun
+  // safe stop, then a fall) while the firmware's own cost had not changed. So in SIL the
+  // gross-overrun factor and the watchdog are relaxed to their widest valid values; budgets,
+  // per-task overrun counts and the repeated-overrun stop keep the defaults (docs/sim.md).
+  exec::ExecSettings e;
+  e.gross_overrun_factor = exec::ExecSettings::kMaxGrossOverrunFactor;
+  e.watchdog_timeout = exec::ExecSettings::kMaxWatchdogTimeout;
+  return e;
+}
+
 bool FirmwareLoop::init_app(const app::ModeCommand& initial, double ramp_time, std::string& error) {
   app_ = std::make_unique<App>();  // ~15 MB: WPG plan slots, QP workspaces (once, at start-up)
   // Defaults first (they need the model), then the scenario's choices.
@@ -40,7 +54,7 @@ bool FirmwareLoop::finish_init(const app::AppSettings<double>& tuned, std::vecto
     error = std::string("firmware init refused the scenario's settings: ") + to_string(s);
     return false;
   }
-  s = exec_.configure(exec::kControllerFrameTable, exec::kControllerFrameTableSize, exec::ExecSettings{}, clock_);
+  s = exec_.configure(exec::kControllerFrameTable, exec::kControllerFrameTableSize, lockstep_exec_settings(), clock_);
   if (!ok(s)) {
     error = std::string("executive configuration failed: ") + to_string(s);
     return false;

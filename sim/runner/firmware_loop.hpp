@@ -27,6 +27,9 @@ struct ThreadCpuClock {
 /// fw/core/testing/alloc_guard); nullptr: not counted (reported as -1).
 using AllocationProbe = std::uint64_t (*)();
 void set_allocation_probe(AllocationProbe probe);
+
+/// The executive's thresholds in lockstep SIL (firmware_loop.cpp says why they differ).
+exec::ExecSettings lockstep_exec_settings();
 AllocationProbe allocation_probe();
 
 /// A mode request at a scenario time.
