@@ -2,7 +2,8 @@
 // The WPG stage of the tick: the walking pattern generator (fw/wpg) fed with the estimated
 // external wrench and the mode's velocity reference.
 //   plan()   major tick (100 ms): the MPC with h_ext averaged over the last major frame (the
-//            mean of the 20 estimates is the anti-aliasing filter of the 100 ms sampling).
+//            mean of the 20 estimates is the anti-aliasing filter of the 100 ms sampling); the
+//            follower's predictor then averages those over a gait cycle (settings_for()).
 //   apply()  a mode change: Wpg::request() (mode, walk/stop, velocity and yaw rate in the heading
 //            frame; the generator switches at its next double-support plan).
 //   sample() every tick: the reference between two MPC samples (CoM integrated from the planned
@@ -80,6 +81,15 @@ class WalkingStage {
     s.set_weights(wpg::Settings<S>::mode_weights(s.mode));
     s.walk = m.behaviour != Behaviour::kStand;
     if (m.behaviour == Behaviour::kStand) s.lead_stiffness[0] = s.lead_stiffness[1] = S(0);
+    if (m.behaviour == Behaviour::kFollow) {
+      // The follower plans with the mean wrench of the last gait cycle (docs/wpg.md, "Follower
+      // in closed loop"): the wrench the robot's own gait makes at the hands (lateral sway at
+      // the cycle frequency, vertical bob at the step frequency) cancels in that mean; the
+      // partner's pull and the load share persist.
+      s.predictor = wpg::Predictor::kMean;
+      const std::int64_t cycle = 2 * (s.single_support_us + s.double_support_us) / wpg::kSamplePeriodUs;
+      s.predictor_window = static_cast<int>(cycle < 1 ? 1 : (cycle > 32 ? 32 : cycle));
+    }
     return s;
   }
 

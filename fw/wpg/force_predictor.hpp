@@ -66,4 +66,50 @@ class LinearPredictor final : public ForcePredictor<S> {
   Vec3<S> prev_torque_{Vec3<S>::Zero()};
 };
 
+/// f_1 = ... = f_N = the mean of the last `window` measurements (MPC samples), fewer until the
+/// window has filled. With a window of one gait cycle (two steps: 16 samples of 100 ms with the
+/// default timing) the mean cancels the wrench the robot's own gait makes at the hands (the
+/// lateral sway at the cycle frequency, the vertical bob at the step frequency, and their
+/// harmonics), and keeps what persists over a cycle: the partner's intention and the share of
+/// the load. Fixed capacity kMaxWindow; no allocation.
+template <typename S>
+class MeanPredictor final : public ForcePredictor<S> {
+ public:
+  static constexpr int kMaxWindow = 32;
+  explicit MeanPredictor(int window = 16) { set_window(window); }
+  void set_window(int window) {
+    window_ = std::clamp(window, 1, kMaxWindow);
+    reset();
+  }
+  int window() const { return window_; }
+  void reset() override {
+    count_ = 0;
+    head_ = 0;
+  }
+  void predict(const Vec3<S>& force, const Vec3<S>& torque, WrenchPrediction<S>& out) override {
+    f_[head_] = force;
+    n_[head_] = torque;
+    head_ = (head_ + 1) % window_;
+    if (count_ < window_) ++count_;
+    // Summed afresh every sample (at most kMaxWindow additions): no drift of a running sum.
+    Vec3<S> fs = Vec3<S>::Zero(), ns = Vec3<S>::Zero();
+    for (int i = 0; i < count_; ++i) {
+      fs += f_[i];
+      ns += n_[i];
+    }
+    const S inv = S(1) / static_cast<S>(count_);
+    for (int k = 0; k < kHorizon; ++k) {
+      out.force[k] = fs * inv;
+      out.torque[k] = ns * inv;
+    }
+  }
+
+ private:
+  int window_{16};
+  int count_{0};
+  int head_{0};
+  Vec3<S> f_[kMaxWindow]{};
+  Vec3<S> n_[kMaxWindow]{};
+};
+
 }  // namespace cocarry::wpg

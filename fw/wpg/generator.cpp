@@ -29,6 +29,7 @@ template <typename S, int kMaxN>
 ForcePredictor<S>& Wpg<S, kMaxN>::predictor() {
   if (custom_predictor_ != nullptr) return *custom_predictor_;
   if (st_.predictor == Predictor::kLinear) return linear_;
+  if (st_.predictor == Predictor::kMean) return mean_;
   return constant_;
 }
 
@@ -76,6 +77,7 @@ WpgStatus Wpg<S, kMaxN>::init(const Settings<S>& settings, const FootPose<S>& le
   lead_ref_t_us_ = now_us;
   anchor_ = com.pos;
   linear_.set_limits(5, st_.max_force, st_.max_torque);
+  mean_.set_window(st_.predictor_window);
   constant_.reset();
   linear_.reset();
   if (custom_predictor_ != nullptr) custom_predictor_->reset();
@@ -266,6 +268,7 @@ void Wpg<S, kMaxN>::switch_mode(Mode m, const AxisState<S> (&x0)[2]) {
   st_.set_weights(weights_[static_cast<int>(m)]);
   constant_.reset();
   linear_.reset();
+  mean_.reset();
   if (custom_predictor_ != nullptr) custom_predictor_->reset();
   // The new mode starts from where the CoM is: leader reference and follower rest position.
   lead_ref_ = Vec2<S>(x0[0](0), x0[1](0));

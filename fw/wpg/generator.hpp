@@ -158,6 +158,7 @@ class Wpg {
   WrenchPrediction<S> pred_{};
   ConstantPredictor<S> constant_{};
   LinearPredictor<S> linear_{};
+  MeanPredictor<S> mean_{};
   ForcePredictor<S>* custom_predictor_{nullptr};
 
   int phase_slot_for(std::int64_t now_us) const;

@@ -32,6 +32,7 @@ constexpr const char* to_string(Mode m) {
 enum class Predictor : std::uint8_t {
   kConstant = 0,  ///< f_N = ... = f_1 = f_0 (the spec's choice)
   kLinear = 1,    ///< linear extrapolation of the last two MPC samples, clamped
+  kMean = 2,      ///< constant = the mean of the last `predictor_window` samples (force_predictor.hpp)
 };
 
 /// The weights that differ per mode (Settings::for_mode; Wpg::request() switches them).
@@ -46,6 +47,7 @@ template <typename S>
 struct Settings {
   Mode mode{Mode::kStandard};
   Predictor predictor{Predictor::kConstant};
+  int predictor_window{16};  ///< kMean: MPC samples averaged (16 x 100 ms = one default gait cycle), 1..32
 
   // Robot (eq. 7).
   S mass{S(62.4)};         ///< m [kg]
@@ -150,6 +152,7 @@ struct Settings {
   bool validate() const {
     auto pos = [](S v) { return std::isfinite(v) && v > S(0); };
     auto nonneg = [](S v) { return std::isfinite(v) && v >= S(0); };
+    if (predictor_window < 1 || predictor_window > 32) return false;
     if (!pos(mass) || !pos(com_height) || !pos(gravity)) return false;
     if (!pos(sole_length) || !pos(sole_width) || !nonneg(margin_x) || !nonneg(margin_y)) return false;
     if (S(2) * margin_x >= sole_length || S(2) * margin_y >= sole_width) return false;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "fw/core/testing/alloc_guard.hpp"
+#include "sim/runner/run_log.hpp"
 #include "sim/runner/runner.hpp"
 
 using namespace cocarry::sim;
@@ -102,4 +103,41 @@ TEST(SimClosedLoop, Fig6LeansAgainstASustainedPull) {
   EXPECT_LT(shift, eq7);       // at least eq. 7's lean (the moment adds to it)
   EXPECT_GT(shift, 2.5 * eq7);  // and not a runaway
   EXPECT_EQ(s.fw.zmp_outside_ticks, 0);
+}
+
+TEST(SimClosedLoop, FollowsThePartner) {
+  // The full follow_partner scenario (38 s): the partner walks 0.1 m/s from 2 s to 32 s, stops
+  // until 34 s, walks on; the robot follows on its wrist F/T sensors alone (follower WPG).
+  set_allocation_probe(+[]() -> std::uint64_t { return cocarry::testing::allocation_totals().allocations; });
+  Scenario sc;
+  std::string err;
+  ASSERT_TRUE(load_scenario(std::string(COCARRY_SIM_SCENARIO_DIR) + "/follow_partner.yaml", sc, err)) << err;
+  auto r = Runner::create(sc, err);
+  ASSERT_TRUE(r) << err;
+  RunLog log;
+  const RunSummary s = r->run(RunOptions{}, &log);
+  expect_healthy(s);
+  EXPECT_TRUE(s.grasped);
+  const int ct = log.column("t"), cx = log.column("base_x");
+  ASSERT_GE(ct, 0);
+  ASSERT_GE(cx, 0);
+  auto x_at = [&](double t) {
+    for (const auto& row : log.rows()) {
+      if (row[static_cast<std::size_t>(ct)] >= t) return row[static_cast<std::size_t>(cx)];
+    }
+    return log.rows().back()[static_cast<std::size_t>(cx)];
+  };
+  const double v_walk = (x_at(30.0) - x_at(20.0)) / 10.0;
+  const double v_pause = (x_at(34.0) - x_at(33.0)) / 1.0;  // the second half of the 2 s pause
+  std::printf("follow_partner: fell %d, travel %.3f m, steps %ld, walking %.3f m/s, pause %.4f m/s, partner force mean "
+              "%.1f N max %.1f N, distance %.3f..%.3f m, allocations %lld\n",
+              s.fell, s.fw.travel_m, s.fw.steps, v_walk, v_pause, s.fw.partner_force_mean, s.human_force_max,
+              s.fw.partner_distance_min, s.fw.partner_distance_max, s.allocations_after_init);
+  EXPECT_GT(s.fw.travel_m, 2.0);
+  EXPECT_NEAR(v_walk, 0.1, 0.02);          // it keeps the partner's pace
+  EXPECT_LT(std::abs(v_pause), 0.02);      // and stops when the partner stops
+  EXPECT_LT(s.human_force_max, 120.0);     // the partner is not dragged (measured 75 N)
+  EXPECT_LT(s.fw.partner_force_mean, 30.0);
+  EXPECT_LT(s.fw.partner_distance_max - s.fw.partner_distance_min, 0.35);
+  EXPECT_EQ(s.allocations_after_init, 0);
 }

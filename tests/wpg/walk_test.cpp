@@ -303,6 +303,35 @@ TEST(WpgWalk, FollowerWalksSidewaysUnderALateralPushUpToTheStepReach) {
   }
 }
 
+TEST(WpgWalk, FollowerSidewaysWithinTheStepReachIsAKnownLimit) {
+  // Measured limit (docs/wpg.md "Lateral following"): with B_y = 800 N s/m a 35 N push asks for
+  // f/B = 0.044 m/s, inside the 0.047 m/s step reach, but the per-sample rows of eq. 18 also
+  // penalise the gait's own lateral sway (B c_dot_y ~ 100 N at +-0.13 m/s), so the CoM drifts
+  // at a few mm/s. The test pins the measured figure (direction right, well below f/B) so that a
+  // fix shows up here; it is not the wanted behaviour.
+  for (const double fy : {35.0, -35.0}) {
+    wt::WalkScenario sc;
+    sc.settings = w::Settings<double>::for_mode(w::Mode::kFollower);
+    sc.settings.imp_damping[1] = 800.0;
+    sc.duration_s = 20.0;
+    sc.velocity.setZero();
+    sc.wrench = [fy](double, Eigen::Vector3d& f, Eigen::Vector3d&) { f = Eigen::Vector3d(0, fy, 0); };
+    const wt::WalkLog log = wt::run_walk(sc, generator());
+    ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
+    for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
+    const double f_over_b = fy / sc.settings.imp_damping[1];
+    const double period = 1e-6 * static_cast<double>(sc.settings.single_support_us + sc.settings.double_support_us);
+    const double reach = (sc.settings.step_y_max - sc.settings.step_y_min) / (2 * period);
+    ASSERT_LT(std::abs(f_over_b), reach);
+    const auto& a = log.samples[static_cast<std::size_t>(4.0 / 0.005)].ref;
+    const auto& b = log.samples[static_cast<std::size_t>(20.0 / 0.005)].ref;
+    const double vy = (b.com_pos.y() - a.com_pos.y()) / 16.0;
+    std::printf("lateral push %.0f N, B_y 800: v_y %.4f m/s (f/B %.4f, step reach %.4f)\n", fy, vy, f_over_b, reach);
+    EXPECT_GT(vy * fy, 0.0);                          // it moves the way it is pushed
+    EXPECT_LT(std::abs(vy), 0.25 * std::abs(f_over_b));  // measured 0.003 m/s: the known limit
+  }
+}
+
 TEST(WpgWalk, ZmpKeepsTheDefaultSafetyMarginInsideTheSoles) {
   // The security margins (Settings::margin_x / margin_y, 0.02 / 0.01 m by default) shrink every
   // support box of eq. 13: the ZMP, computed here with eq. 7 on the reference CoM and the wrench
