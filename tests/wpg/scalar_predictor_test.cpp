@@ -38,6 +38,54 @@ TEST(WpgPredictor, LinearExtrapolatesTheLastSlopeOverKMaxSamples) {
   EXPECT_EQ(out.force[3].x(), 5.0);
 }
 
+TEST(WpgPredictor, MeanCancelsAGaitPeriodicWrenchAndKeepsTheSteadyPart) {
+  // A 20 N pull plus the robot's own gait at the hands: a +-30 N lateral sway over the 16-sample
+  // cycle and a +-25 N vertical bob over the 8-sample step, each sampled every 100 ms. The
+  // 16-sample mean returns the steady part exactly once the window is full.
+  const double pi = std::acos(-1.0);
+  w::MeanPredictor<double> p(16);
+  EXPECT_EQ(p.window(), 16);
+  w::WrenchPrediction<double> out;
+  auto wrench = [pi](int i, V3& f, V3& n) {
+    f = V3(20.0, 30.0 * std::sin(2 * pi * i / 16.0), -25.0 + 25.0 * std::sin(2 * pi * i / 8.0));
+    n = V3(0, 3.0 * std::cos(2 * pi * i / 8.0), 0);
+  };
+  V3 f, n;
+  for (int i = 0; i < 40; ++i) {
+    wrench(i, f, n);
+    p.predict(f, n, out);
+    if (i == 0) EXPECT_EQ(out.force[0], f);  // one sample: the sample itself
+    if (i < 15) continue;
+    for (int k = 0; k < w::kHorizon; ++k) {
+      EXPECT_NEAR(out.force[k].x(), 20.0, 1e-12);
+      EXPECT_NEAR(out.force[k].y(), 0.0, 1e-12);
+      EXPECT_NEAR(out.force[k].z(), -25.0, 1e-12);
+      EXPECT_NEAR(out.torque[k].y(), 0.0, 1e-12);
+    }
+  }
+  // A step of the steady pull is fully in the mean after one window, linearly in between.
+  for (int i = 40; i < 48; ++i) {
+    wrench(i, f, n);
+    p.predict(f + V3(16.0, 0, 0), n, out);
+  }
+  EXPECT_NEAR(out.force[0].x(), 28.0, 1e-9);  // 8 of 16 samples carry the +16 N
+  p.reset();
+  p.predict(V3(5, 0, 0), V3::Zero(), out);
+  EXPECT_EQ(out.force[3].x(), 5.0);
+  w::MeanPredictor<double> clamped(100);
+  EXPECT_EQ(clamped.window(), w::MeanPredictor<double>::kMaxWindow);
+}
+
+TEST(WpgPredictor, SettingsSelectTheMeanPredictorAndCheckItsWindow) {
+  auto st = w::Settings<double>::for_mode(w::Mode::kFollower);
+  st.predictor = w::Predictor::kMean;
+  EXPECT_TRUE(st.validate());
+  st.predictor_window = 0;
+  EXPECT_FALSE(st.validate());
+  st.predictor_window = 33;
+  EXPECT_FALSE(st.validate());
+}
+
 namespace {
 
 /// A custom predictor behind the interface: the push is expected to fade (5 % per sample).
