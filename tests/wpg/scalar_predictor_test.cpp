@@ -54,7 +54,9 @@ TEST(WpgPredictor, MeanCancelsAGaitPeriodicWrenchAndKeepsTheSteadyPart) {
   for (int i = 0; i < 40; ++i) {
     wrench(i, f, n);
     p.predict(f, n, out);
-    if (i == 0) EXPECT_EQ(out.force[0], f);  // one sample: the sample itself
+    if (i == 0) {
+      EXPECT_EQ(out.force[0], f);  // one sample: the sample itself
+    }
     if (i < 15) continue;
     for (int k = 0; k < w::kHorizon; ++k) {
       EXPECT_NEAR(out.force[k].x(), 20.0, 1e-12);
