@@ -59,7 +59,7 @@ TEST_F(GeneralJoints, CrbaRneaGravityAndEnergyAgree) {
       M::TangentVector e = zero;
       e[i] = 1.0;
       const M::TangentVector col = rnea(m_, *d_, q, zero, e) - bias;
-      ASSERT_LT((Mm.col(i) - col.head(m_.nv)).norm(), 1e-12) << "column " << i;
+      for (int r = 0; r < m_.nv; ++r) ASSERT_NEAR(Mm(r, i), col[r], 1e-12) << "row " << r << " column " << i;
     }
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Mm).eigenvalues().minCoeff(), 0.0);
     EXPECT_LT((gravity_torques(m_, *d_, q) - bias).head(m_.nv).norm(), 1e-12);

@@ -107,7 +107,6 @@ TEST(WbcDynamics, JointLimitsAreNeverViolated) {
   // Posture far beyond the knee's upper limit (2.5 rad) with a strong gain: the bounds of eq. 36 stop it.
   const int knee = joint("R_ELB");
   rig.ref.posture(knee) = 6.0;
-  auto s = test_settings();
   for (int k = 0; k < 400; ++k) {
     const auto& out = rig.wbc->update(rig.ref);
     ASSERT_EQ(out.status, WbcStatus::kOk);
