@@ -21,6 +21,7 @@
 #include <cstdint>
 
 #include "boards/hal/board.hpp"
+#include "fw/app/carry_stage.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/app/sensor_input.hpp"
 #include "fw/app/servo_gains.hpp"
@@ -39,11 +40,13 @@ struct AppSettings {
   wpg::Settings<S> wpg{};        ///< robot, feet and timing; the behaviour sets mode and walking
   ModeCommand initial_mode{};
   ModeLimits mode_limits{};
+  CarrySettings carry{};         ///< the carrying FSM (enabled: it owns the mode, request_mode() refused)
   S ramp_time = S(2.0);          ///< [s] startup ramp to q0
   bool torque_feedforward = true;  ///< send the QP's joint torques (eq. 33) as tau_ff
   Status validate() const {
     if (!ok(tick.validate()) || !ok(estimation.validate()) || !wpg.validate()) return Status::kInvalidInput;
     if (!(ramp_time >= S(0)) || !std::isfinite(ramp_time) || ramp_time > S(60)) return Status::kOutOfRange;
+    if (!ok(carry.validate())) return Status::kInvalidInput;
     return mode_limits.check(initial_mode);
   }
 };
@@ -74,6 +77,16 @@ Status robot_default_app_settings(const model::RobotModel<S>& m, model::RobotDat
   // its first lift-off (the held box sank 0.3 m); without them it walks. Standing under a
   // sustained pull is the opposite case (docs/app.md): a scenario may switch them on.
   s.tick.wbc.external_forces = false;
+  // Grasp set points (pregrasp, squeeze, release: the carrying FSM) weigh as much as the CoM: at
+  // 100 the hands stalled 3-4 cm short of a table top (the FSM's contact tolerance is 3 cm), and
+  // a placed table hung 2.4 cm above the floor.
+  s.tick.wbc.w_grasp = S(1000);
+  s.tick.wbc.w_object = S(1000);  // the same for the object set point (lift, place)
+  // The hold constraints (Sect. 4.3.5) are acceleration-level: a relative hand velocity left over
+  // from the squeeze stayed for ever (the hands closed in on each other at 1.9 cm/s while carrying a
+  // table, the rigid object squeezed them with 240 N). Damping the grasp pairs' relative velocity
+  // (20 1/s) removes it within 0.1 s.
+  s.tick.wbc.hold_velocity_damping = S(20);
   if (s.tick.wbc.torso_frame < 0) return Status::kInvalidInput;
   return Status::kOk;
 }
@@ -97,6 +110,10 @@ class Controller {
   /// Validated now; takes effect in the first double-support tick (kOutOfRange / kInvalidInput:
   /// refused, the current mode kept).
   Status request_mode(const ModeCommand& m) {
+    if (carry_.enabled()) {  // the carrying FSM owns the mode
+      ++rejected_requests_;
+      return Status::kNotReady;
+    }
     const Status s = settings_.mode_limits.check(m);
     if (!ok(s)) {
       ++rejected_requests_;
@@ -106,6 +123,15 @@ class Controller {
     has_pending_ = true;
     return Status::kOk;
   }
+
+  /// The carrying stage's perception input (SIL: the runner; robot: vision). Takes effect at the
+  /// next kMode task.
+  void perceive_object(const PerceivedObject& p) { carry_.perceive(p); }
+  /// An operator command to the carrying FSM (latched until the FSM acts on it).
+  void carry_request(CarryRequest r) { carry_.request(r); }
+  const CarryStage<S>& carry() const { return carry_; }
+  /// Gripper command (kGripRight | kGripLeft): closed while the FSM squeezes or holds.
+  std::uint8_t gripper_command() const { return carry_.gripper(); }
 
   Phase phase() const { return phase_; }
   const ModeCommand& mode() const { return walking_.mode(); }
@@ -130,13 +156,16 @@ class Controller {
  private:
   Status read(const exec::FrameContext& ctx);
   Status estimate();
-  Status step_mode();
+  Status step_mode(const exec::FrameContext& ctx);
   Status plan(const exec::FrameContext& ctx);
   Status whole_body(const exec::FrameContext& ctx);
   Status write();
   Status publish(const exec::FrameContext& ctx);
   Status activate(const exec::FrameContext& ctx);
+  void free_com_height();
+  static constexpr S kComHeightRate = S(0.015);  ///< [m/s] CoM height offset back to the WPG's c_z
   wbc::WbcState fsm_state() const {
+    if (carry_.enabled()) return carry_.wbc_state();
     return walking_.mode().hold ? wbc::WbcState::kHoldDoubleSupport : wbc::WbcState::kDoubleSupport;
   }
   static std::int64_t to_wpg_us(core::Nanoseconds t) { return core::to_micros(t); }
@@ -150,6 +179,8 @@ class Controller {
   wbc::WholeBodyTick<S> tick_{};
   WalkingStage<S> walking_{};
   wbc::ManipulationReference<S> manip_{};
+  CarryStage<S> carry_{};
+  S com_z_offset_ = S(0);  ///< [m] CoM height set point - WPG c_z (free while manipulating)
 
   Phase phase_ = Phase::kStartup;
   exec::SafeStopReason stop_reason_ = exec::SafeStopReason::kNone;

@@ -34,6 +34,8 @@ Status Controller<Board, S>::init(Board& board, const AppSettings<S>* settings) 
     manip_.grasp[i].p = data_.opf[settings_.tick.wbc.grasp_frame[i]];
   }
   manip_.object = manip_.grasp[0];
+  const int hands[2] = {settings_.tick.wbc.grasp_frame[0], settings_.tick.wbc.grasp_frame[1]};
+  if (!ok(carry_.configure(settings_.carry, model_, data_, q0_, hands))) return Status::kInvalidInput;
   ref_ = wpg::WpgReference<S>{};
   return Status::kOk;
 }
@@ -44,7 +46,7 @@ Status Controller<Board, S>::run_task(exec::TaskId id, const exec::FrameContext&
   switch (id) {
     case exec::TaskId::kBoardRead: return read(ctx);
     case exec::TaskId::kEstimation: return estimate();
-    case exec::TaskId::kMode: return step_mode();
+    case exec::TaskId::kMode: return step_mode(ctx);
     case exec::TaskId::kWpg: return plan(ctx);
     case exec::TaskId::kWholeBody: return whole_body(ctx);
     case exec::TaskId::kBoardWrite: return write();
@@ -92,8 +94,29 @@ Status Controller<Board, S>::estimate() {
 }
 
 template <class Board, typename S>
-Status Controller<Board, S>::step_mode() {
-  if (phase_ != Phase::kActive || !has_pending_) return Status::kOk;
+Status Controller<Board, S>::step_mode(const exec::FrameContext& ctx) {
+  if (phase_ != Phase::kActive) return Status::kOk;
+  if (carry_.enabled()) {
+    // The carrying FSM: one step per tick; its mode becomes the pending request when it differs
+    // from the mode in force (applied in double support below, like any mode request).
+    const wbc::TickOutput<S>& o = tick_.output();
+    carry_.step(ctx.tick, model_, data_, tick_.controller().output().q, ref_, estimator_.output(),
+                o.wbc_status == wbc::WbcStatus::kOk);
+    carry_.manipulation(manip_);
+    if (carry_.posture_changed()) tick_.set_posture(carry_.posture(), carry_.posture_weight());
+    const ModeCommand m = carry_.mode();
+    if (!(m == walking_.mode()) && !(has_pending_ && m == pending_)) {
+      if (ok(settings_.mode_limits.check(m))) {
+        pending_ = m;
+        has_pending_ = true;
+      } else {
+        ++rejected_requests_;
+      }
+    } else if (has_pending_ && m == walking_.mode()) {
+      has_pending_ = false;  // the FSM went back to the mode in force
+    }
+  }
+  if (!has_pending_) return Status::kOk;
   if (ref_.phase != wpg::SupportPhase::kDoubleSupport) return Status::kOk;  // wait for double support
   has_pending_ = false;
   return wpg::to_status(walking_.apply(pending_));
@@ -144,6 +167,7 @@ Status Controller<Board, S>::whole_body(const exec::FrameContext& ctx) {
   }
   if (phase_ != Phase::kActive) return Status::kOk;
   walking_.sample(to_wpg_us(ctx.frame_start), ref_);
+  if (carry_.enabled()) free_com_height();
   const wbc::TickOutput<S>& out = tick_.update(ref_, estimator_.output(), manip_, fsm_state());
   q_cmd_ = out.q_cmd;
   qdot_cmd_ = out.qdot_cmd;
@@ -151,6 +175,34 @@ Status Controller<Board, S>::whole_body(const exec::FrameContext& ctx) {
   return out.status == wbc::TickStatus::kControllerFault || out.status == wbc::TickStatus::kNotConfigured
              ? Status::kNumericalFailure
              : Status::kOk;
+}
+
+template <class Board, typename S>
+void Controller<Board, S>::free_com_height() {
+  // The standing manipulation subtasks (pregrasp, squeeze, lift, place, release) leave the CoM
+  // height free: its set point follows the model's CoM, so the legs bend when the hands reach down
+  // (with the WPG's constant c_z the QP straightened the legs to hold the CoM up and the hands
+  // stopped 4 cm above a 0.73 m table top). Walking subtasks need the WPG's c_z (LIPM): the offset
+  // returns to zero at kComHeightRate, below the FSM's quasi-static speed.
+  const wbc::WbcState s = carry_.wbc_state();
+  const bool manipulating = s == wbc::WbcState::kPregrasp || s == wbc::WbcState::kRelease ||
+                            s == wbc::WbcState::kSqueeze || s == wbc::WbcState::kHoldLift ||
+                            s == wbc::WbcState::kHoldPlace;
+  const S c_z = ref_.com_pos.z();
+  const bool holding = carry_.output().hold;
+  if (manipulating) {
+    com_z_offset_ = estimator_.output().com_model.z() - c_z;
+    ref_.com_vel.z() = S(0);
+  } else if (holding) {
+    ref_.com_vel.z() = S(0);  // carrying: the height the lift left (the held hands keep theirs)
+  } else {
+    const S step = kComHeightRate * settings_.tick.wbc.dt;
+    const S d = std::clamp(-com_z_offset_, -step, step);
+    com_z_offset_ += d;
+    ref_.com_vel.z() = d / settings_.tick.wbc.dt;
+  }
+  ref_.com_pos.z() = c_z + com_z_offset_;
+  ref_.com_acc.z() = S(0);
 }
 
 template <class Board, typename S>
@@ -212,6 +264,21 @@ Status Controller<Board, S>::publish(const exec::FrameContext& ctx) {
       dst[f][2] = static_cast<double>(feet[f]->yaw);
     }
     r.encoder_error = static_cast<double>(e.encoder_error);
+  }
+  if (carry_.enabled() && (phase_ == Phase::kActive || phase_ == Phase::kSafeStop)) {
+    const fsm::FsmOutput& f = carry_.output();
+    r.fsm_state = static_cast<std::uint8_t>(f.state);
+    r.fsm_last_guard = static_cast<std::uint8_t>(f.last_guard);
+    r.gripper = carry_.gripper();
+    r.fsm_fault_mask = f.faults.active_mask;
+    r.fsm_faults = f.faults.total();
+    r.fsm_entry_tick = f.state_entry_tick;
+    r.fsm_frame_error = carry_.frame_error();
+    for (int h = 0; h < 2; ++h)
+      for (int i = 0; i < 3; ++i) {
+        r.hand_target[h][i] = static_cast<double>(manip_.grasp[h].p(i));
+        r.hand_pos[h][i] = carry_.hand_position(h)(i);
+      }
   }
   if (!ok(ring_.push(r))) ++telemetry_dropped_;
   return Status::kOk;

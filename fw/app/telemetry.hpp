@@ -50,6 +50,16 @@ struct TelemetryRecord {
   double left_foot[3] = {0, 0, 0};   ///< [m, m, rad] planned sole pose
   double right_foot[3] = {0, 0, 0};
   double encoder_error = 0;          ///< [rad] max |encoder - command|
+  // Carrying FSM (zero / 255 when the FSM is off).
+  std::uint8_t fsm_state = 255;      ///< fsm::State (255: no carrying FSM)
+  std::uint8_t fsm_last_guard = 0;   ///< fsm::Guard of the last transition
+  std::uint8_t gripper = 0;          ///< kGripRight | kGripLeft: the gripper command
+  std::uint8_t fsm_fault_mask = 0;   ///< FaultLog::active_mask
+  std::uint32_t fsm_faults = 0;      ///< fault transitions taken
+  std::uint64_t fsm_entry_tick = 0;  ///< tick the current state was entered
+  double fsm_frame_error = 0;        ///< [m] largest grasp frame to target distance (0: no target)
+  double hand_target[2][3] = {{0, 0, 0}, {0, 0, 0}};  ///< [m] grasp set points [right, left] sent to the WBC
+  double hand_pos[2][3] = {{0, 0, 0}, {0, 0, 0}};     ///< [m] grasp frames (model state) [right, left]
 };
 
 inline constexpr std::uint32_t kTelemetryCapacity = 256;  ///< 1.28 s of ticks

@@ -69,6 +69,7 @@ class WholeBodyController {
     Pose grasp[kMaxGraspPoints];                                             ///< p_grdes,i
     Pose object;                                                             ///< o_des
     JointVector posture = JointVector::Zero();                               ///< q_des (eq. 28)
+    JointVector posture_weight = JointVector::Ones();  ///< per-joint factor on w_posture (eq. 28; 1 = uniform)
     S grasp_force[kMaxGraspPoints] = {};  ///< [N] measured force magnitude at each grasp point (guarded move)
     /// [N] world: force the object / partner applies at each grasp point (measured), entered in
     /// the dynamics of eq. 33 when WbcSettings::external_forces (see settings.hpp).

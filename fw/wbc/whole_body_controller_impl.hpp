@@ -92,7 +92,8 @@ bool WholeBodyController<S, NB, NF>::references_finite(const References& r) cons
   bool f = r.com.allFinite() && r.com_vel.allFinite() && r.com_acc.allFinite() && r.torso_R.allFinite() &&
            r.swing_pos.allFinite() && r.swing_vel.allFinite() && r.swing_acc.allFinite() &&
            std::isfinite(r.swing_yaw) && std::isfinite(r.swing_yaw_rate) && r.object.R.allFinite() &&
-           r.object.p.allFinite() && r.posture.allFinite();
+           r.object.p.allFinite() && r.posture.allFinite() && r.posture_weight.allFinite() &&
+           (r.posture_weight.array() >= S(0)).all();
   for (int i = 0; i < kMaxGraspPoints; ++i) {
     f = f && r.grasp[i].R.allFinite() && r.grasp[i].p.allFinite() && std::isfinite(r.grasp_force[i]) &&
         r.grasp_external_force[i].allFinite();
@@ -301,8 +302,9 @@ void WholeBodyController<S, NB, NF>::build_objective(const References& ref, cons
   const S Kp = settings_.posture.stiffness, Bp = settings_.posture.b(), wp = settings_.w_posture;
   for (int j = 0; j < nj_; ++j) {
     const S b = Kp * (ref.posture(j) - q_(7 + j)) - Bp * v_(6 + j);
-    qp_.H(6 + j, 6 + j) += wp;
-    qp_.g(6 + j) -= wp * b;
+    const S w = wp * ref.posture_weight(j);
+    qp_.H(6 + j, 6 + j) += w;
+    qp_.g(6 + j) -= w * b;
   }
   for (int i = 0; i < nv_; ++i) qp_.H(i, i) += settings_.w_regularisation;
   for (int i = 0; i < n_lambda_; ++i) qp_.H(nv_ + i, nv_ + i) += settings_.w_lambda;  // eq. 29

@@ -111,6 +111,13 @@ class WholeBodyTick {
   const Controller& controller() const { return wbc_; }
   Stabilizer<S>& stabilizer() { return stabilizer_; }
   const typename Controller::References& last_references() const { return wref_; }
+  /// The posture reference of eq. 28 (model joint order; configure() sets q0's), used from the
+  /// next update(): the application holds a carrying posture with it (fw/app carrying stage).
+  /// weight: per-joint factor on w_posture (>= 0; ones = the uniform task).
+  void set_posture(const Eigen::Matrix<S, Controller::kNj, 1>& q, const Eigen::Matrix<S, Controller::kNj, 1>& weight) {
+    wref_.posture = q;
+    wref_.posture_weight = weight;
+  }
   /// [left, right] feet in contact in the state last solved (the estimator's support point).
   void contacts(bool (&out)[kFeet]) const {
     out[0] = subtask(out_.state).contact[0];

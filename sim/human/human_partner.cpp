@@ -27,6 +27,7 @@ void HumanPartner::reset(const Eigen::Isometry3d& handle) {
   hand_ = handle;
   hand_vel_.setZero();
   speed_ = 0;
+  lift_target_ = lift_now_ = 0;
   last_ = Wrench{};
 }
 
@@ -51,6 +52,9 @@ Eigen::Vector3d HumanPartner::scripted_force(double t) const {
 Wrench HumanPartner::update(double t, double dt, const Eigen::Isometry3d& handle, const Eigen::Vector3d& v_handle,
                             const Eigen::Vector3d& w_handle) {
   const Eigen::Vector3d heading = s_.heading.normalized();
+  const double dz = std::clamp(lift_target_ - lift_now_, -lift_speed_ * dt, lift_speed_ * dt);
+  lift_now_ += dz;
+  hand_.translation().z() += dz;
   Wrench w;
   if (s_.behaviour == HumanBehaviour::kFollower && s_.grip) {
     // Compliant follower: hand admittance b v_h = F_felt = -f (horizontal), solved implicitly with

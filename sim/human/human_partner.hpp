@@ -55,6 +55,14 @@ class HumanPartner {
   Wrench update(double t, double dt, const Eigen::Isometry3d& handle, const Eigen::Vector3d& v_handle,
                 const Eigen::Vector3d& w_handle);
 
+  /// Raises (dz > 0) or lowers its hand to dz above where it gripped, at `speed` [m/s] (lifting
+  /// and placing its end together with the robot).
+  void set_lift(double dz, double speed) {
+    lift_target_ = dz;
+    lift_speed_ = speed;
+  }
+  double lift() const { return lift_now_; }
+
   const Eigen::Isometry3d& hand() const { return hand_; }
   const Eigen::Vector3d& hand_velocity() const { return hand_vel_; }
   const Wrench& last_wrench() const { return last_; }
@@ -69,6 +77,7 @@ class HumanPartner {
   Eigen::Isometry3d hand_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d hand_vel_ = Eigen::Vector3d::Zero();
   double speed_ = 0;
+  double lift_target_ = 0, lift_now_ = 0, lift_speed_ = 0.1;
   Wrench last_;
 };
 

@@ -63,6 +63,21 @@ ObjectSpec default_object(ObjectKind kind) {
   return s;
 }
 
+Eigen::Vector3d bounding_center(const ObjectSpec& s) {
+  if (s.kind == ObjectKind::kTable) return Eigen::Vector3d(0, 0, 0.5 * (s.size.z() - s.table_height));
+  return Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d bounding_half_extents(const ObjectSpec& s) {
+  const Eigen::Vector3d& d = s.size;
+  switch (s.kind) {
+    case ObjectKind::kTable: return Eigen::Vector3d(d.x() / 2, d.y() / 2, s.table_height / 2);
+    case ObjectKind::kBucket: return Eigen::Vector3d(d.x() / 2, d.x() / 2, d.z() / 2);
+    case ObjectKind::kPipe: return Eigen::Vector3d(d.x() / 2, d.y() / 2, d.y() / 2);
+    default: return d / 2;
+  }
+}
+
 CarriedObject::CarriedObject(btMultiBodyDynamicsWorld& world, const ObjectSpec& spec, const Eigen::Isometry3d& pose,
                              int collide_with)
     : world_(world), spec_(spec) {

@@ -32,6 +32,11 @@ struct ObjectSpec {
 /// SCENARIOS.md defaults for each kind (mass, dimensions, handles).
 ObjectSpec default_object(ObjectKind kind);
 
+/// The object's bounding box in its body frame (the carrying FSM's object frame O sits at its
+/// centre, fw/fsm/carry_cases.hpp): centre and half-extents [m]. A table's box includes its legs.
+Eigen::Vector3d bounding_center(const ObjectSpec& spec);
+Eigen::Vector3d bounding_half_extents(const ObjectSpec& spec);
+
 class CarriedObject {
  public:
   /// `collide_with`: collision mask (kGroupGround, kGroupBodyContact for body grasps).

@@ -7,7 +7,8 @@ Writes base_com.png (base and CoM trajectory), feet_ft.png (ankle F/T, sum vs we
 wrist_ft.png (wrist F/T), human.png (partner force and hand/object motion) and joints.png.
 Firmware runs (columns fw_*) add com_zmp.png (CoM and ZMP reference vs achieved, Fig. 8 style),
 footsteps.png (feet and CoM from above), interaction.png (partner force, h_ext the firmware
-estimates) and task_times.png (execution time of each executive task per tick).
+estimates) and task_times.png (execution time of each executive task per tick). Carrying-FSM runs
+(fsm_state >= 0) add carry.png (FSM state, gripper command, object height and partner force).
 Needs only python3-matplotlib (Debian).
 """
 import argparse
@@ -172,6 +173,26 @@ def plot_firmware(c, t, out):
     ax.legend(loc="best", fontsize=7, ncol=2)
     ax.set_title("execution time of each task per tick")
     save(fig, out, "task_times.png")
+
+    if "fsm_state" in c and max(c["fsm_state"]) >= 0:
+        names = ["idle", "walk_to_object", "pregrasp", "squeeze", "lift", "carry", "place", "release",
+                 "safe_stop", "safe_hold"]
+        fig, ax = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+        ax[0].step(t, c["fsm_state"], where="post", label="FSM state")
+        ax[0].step(t, [g - 1.5 for g in c["fsm_gripper"]], where="post", lw=0.8, label="gripper command - 1.5")
+        ax[0].set_yticks(range(len(names)))
+        ax[0].set_yticklabels(names, fontsize=7)
+        ax[0].legend(loc="best", fontsize=7)
+        ax[1].plot(t, c["obj_z"], label="object z (plant)")
+        ax[1].set_ylabel("[m]")
+        ax[1].legend(loc="best", fontsize=7)
+        for k in ("fx", "fy", "fz"):
+            ax[2].plot(t, c["human_" + k], label="partner " + k)
+        ax[2].set_ylabel("[N]")
+        ax[2].set_xlabel("t [s]")
+        ax[2].legend(loc="best", fontsize=7)
+        ax[0].set_title("carrying FSM")
+        save(fig, out, "carry.png")
 
 
 if __name__ == "__main__":

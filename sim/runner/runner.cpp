@@ -87,6 +87,37 @@ std::string RunSummary::to_json() const {
     }
     o << "]\n  },\n";
   }
+  if (carry.enabled) {
+    const CarryFigures& c = carry;
+    char b[256];
+    o << "  \"carry\": {\n    \"case\": \"" << c.case_name << "\", \"role\": \"" << c.role << "\", \"final_state\": \""
+      << c.final_state << "\", \"fsm_faults\": " << c.fsm_faults << ", \"last_fault\": \"" << c.last_fault
+      << "\", \"last_fault_from\": \"" << c.last_fault_from << "\",\n    \"states\": [";
+    for (std::size_t i = 0; i < c.states.size(); ++i) {
+      std::snprintf(b, sizeof b, "%s{\"state\": \"%s\", \"t\": %.3f}", i ? ", " : "", c.states[i].state.c_str(), c.states[i].t);
+      o << b;
+    }
+    o << "],\n    \"grasps\": [";
+    for (std::size_t i = 0; i < c.grasps.size(); ++i) {
+      std::snprintf(b, sizeof b, "%s{\"hand\": \"%s\", \"t_closed\": %.3f, \"alignment_error_m\": %.4f, \"t_opened\": %.3f}",
+                    i ? ", " : "", c.grasps[i].hand.c_str(), c.grasps[i].t_closed, c.grasps[i].alignment_error_m, c.grasps[i].t_opened);
+      o << b;
+    }
+    o << "],\n";
+    std::snprintf(b, sizeof b, "    \"partner_grip_t\": %.3f, \"partner_release_t\": %.3f,\n", c.partner_grip_t, c.partner_release_t);
+    o << b;
+    std::snprintf(b, sizeof b,
+                  "    \"object_rest_z_m\": %.4f, \"object_lift_max_m\": %.4f, \"object_tilt_max_rad\": %.4f, "
+                  "\"object_final_height_error_m\": %.4f, \"object_final_speed\": %.4f,\n",
+                  c.object_rest_z, c.object_lift_max, c.object_tilt_max, c.object_final_height_error, c.object_final_speed);
+    o << b;
+    std::snprintf(b, sizeof b,
+                  "    \"carry_travel_m\": %.4f, \"object_travel_m\": %.4f, \"partner_force_max_N\": %.2f, "
+                  "\"partner_force_mean_N\": %.2f, \"partner_force_horizontal_mean_N\": %.2f,\n",
+                  c.carry_travel, c.object_travel, c.force_max, c.force_mean, c.force_horizontal_mean);
+    o << b;
+    o << "    \"dropped\": " << (c.dropped ? "true" : "false") << "\n  },\n";
+  }
   json_num(o, "duration_s", duration);
   json_num(o, "ticks", static_cast<double>(ticks));
   json_num(o, "plant_steps", static_cast<double>(plant_steps));
@@ -141,7 +172,11 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
       else events.push_back({m.t, m.mode});
     }
     const FirmwareTuning& tu = sc.tuning;
-    auto tune = [&tu](app::AppSettings<double>& s) {
+    auto tune = [&tu, &sc](app::AppSettings<double>& s) {
+      if (sc.carry) {
+        s.carry = sc.carry_settings;
+        if (!sc.carry_half_extents_given && sc.has_object) s.carry.task.half_extents = bounding_half_extents(sc.object);
+      }
       if (tu.stabilizer >= 0) s.tick.stabilizer.enabled = tu.stabilizer == 1;
       if (tu.torque_feedforward >= 0) s.torque_feedforward = tu.torque_feedforward == 1;
       if (tu.external_forces >= 0) s.tick.wbc.external_forces = tu.external_forces == 1;
@@ -151,6 +186,10 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
       if (!std::isnan(tu.step_gain)) s.tick.stabilizer.step_gain = tu.step_gain;
       if (!std::isnan(tu.offset_leak_time)) s.tick.stabilizer.offset_leak_time = tu.offset_leak_time;
       if (!std::isnan(tu.com_stiffness)) s.tick.wbc.com.stiffness = tu.com_stiffness;
+      if (!std::isnan(tu.grasp_weight)) s.tick.wbc.w_grasp = tu.grasp_weight;
+      if (!std::isnan(tu.grasp_stiffness)) s.tick.wbc.grasp.stiffness = tu.grasp_stiffness;
+      if (!std::isnan(tu.posture_weight)) s.tick.wbc.w_posture = tu.posture_weight;
+      if (!std::isnan(tu.posture_stiffness)) s.tick.wbc.posture.stiffness = tu.posture_stiffness;
       if (!std::isnan(tu.follower_damping)) s.wpg.imp_damping[0] = s.wpg.imp_damping[1] = tu.follower_damping;
     };
     r->firmware_ = FirmwareLoop::create(r->board_, initial, sc.ramp_time, std::move(events), tune, error);
@@ -195,6 +234,10 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
     pose.linear() = (Eigen::AngleAxisd(sc.yaw + sc.object_rpy.z(), Eigen::Vector3d::UnitZ()) *
                      Eigen::AngleAxisd(sc.object_rpy.y(), Eigen::Vector3d::UnitY()) *
                      Eigen::AngleAxisd(sc.object_rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+    if (sc.grasp_by_gripper && !sc.object_pose_given) {
+      error = sc.source + ": object.grasp.by: gripper needs object.position (the object starts resting)";
+      return nullptr;
+    }
     if (sc.object_pose_given) {
       pose.translation() = sc.object_position;
     } else if (sc.grasp == GraspType::kHands && !sc.grasp_hands.empty()) {
@@ -213,9 +256,12 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
     const int mask = kGroupGround | (sc.grasp == GraspType::kBody ? kGroupBodyContact : 0);
     r->object_ = std::make_unique<CarriedObject>(p.world(), sc.object, pose, mask);
     r->object_start_ = pose;
+    r->hand_grasp_.assign(sc.grasp_hands.size(), -1);
+    r->carry_.object_rest_z = pose.translation().z();
     if (sc.has_human) {
       r->human_ = std::make_unique<HumanPartner>(sc.human);
-      r->human_->reset(r->object_->handle_pose(sc.human_handle));
+      // A cooperating partner grips later (partner_script); the others hold from the start.
+      if (!sc.partner.enabled) r->human_->reset(r->object_->handle_pose(sc.human_handle));
     }
   }
   Runner* self = r.get();
@@ -235,6 +281,8 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
 
 Runner::~Runner() {
   for (int id : grasp_ids_) plant_->detach(id);
+  for (int id : hand_grasp_)
+    if (id >= 0) plant_->detach(id);
   human_.reset();
   object_.reset();
 }
@@ -340,8 +388,16 @@ void Runner::before_step() {
   }
   if (!object_) return;
   const double dt = plant_->settings().dt;
-  if (!grasp_done_ && t >= sc_.grasp_time) try_grasp();
-  if (t < sc_.grasp_time) {
+  if (sc_.grasp_by_gripper) {
+    if (firmware_) gripper_grasps();
+  } else if (!grasp_done_ && t >= sc_.grasp_time) {
+    try_grasp();
+  }
+  if (sc_.partner.enabled) {
+    partner_script(t);
+    return;
+  }
+  if (!sc_.grasp_by_gripper && t < sc_.grasp_time) {
     // Before the squeeze completes the object is held still where it was placed.
     btMultiBody* b = object_->body();
     b->setBaseWorldTransform(to_bt(object_start_));
@@ -356,7 +412,181 @@ void Runner::before_step() {
   }
 }
 
+void Runner::gripper_grasps() {
+  Plant& p = *plant_;
+  const double t = p.time();
+  const std::uint8_t cmd = firmware_->app().gripper_command();
+  bool all = !sc_.grasp_hands.empty();
+  int attached = 0;
+  for (int id : hand_grasp_) attached += id >= 0 ? 1 : 0;
+  for (std::size_t i = 0; i < sc_.grasp_hands.size(); ++i) {
+    const std::string& h = sc_.grasp_hands[i];
+    const bool right = h == "right";
+    const bool closed = (cmd & (right ? app::kGripRight : app::kGripLeft)) != 0;
+    if (closed && hand_grasp_[i] < 0) {
+      const Eigen::Isometry3d palm = p.frame_pose(right ? "rhsensor" : "lhsensor") * palm_offset(right);
+      const double d = (palm.translation() - object_->handle_pose("robot_" + h).translation()).norm();
+      if (d <= sc_.grasp_capture) {
+        // The gripper closes on its handle: a weld for the first hand, a point grasp for the second
+        // (a second weld over-constrains the loop through the rigid object, see try_grasp).
+        const bool weld = attached == 0 ? !sc_.point_first_hand : !sc_.point_second_hand;
+        hand_grasp_[i] = p.attach(p.ft_body(right ? kFtRightHand : kFtLeftHand), object_->body(), -1, palm, weld);
+        ++attached;
+        GraspEvent e;
+        e.hand = h;
+        e.t_closed = t;
+        e.alignment_error_m = d;
+        carry_.grasps.push_back(e);
+      }
+    } else if (!closed && hand_grasp_[i] >= 0) {
+      p.detach(hand_grasp_[i]);
+      hand_grasp_[i] = -1;
+      --attached;
+      for (auto it = carry_.grasps.rbegin(); it != carry_.grasps.rend(); ++it)
+        if (it->hand == h && it->t_opened < 0) {
+          it->t_opened = t;
+          break;
+        }
+    }
+    all = all && hand_grasp_[i] >= 0;
+  }
+  if (all && t_robot_closed_ < 0) {
+    t_robot_closed_ = t;
+    grasp_done_ = true;
+  }
+}
+
+void Runner::partner_script(double t) {
+  if (!human_ || partner_done_) return;
+  const PartnerScript& ps = sc_.partner;
+  const double dt = plant_->settings().dt;
+  const Eigen::Isometry3d h = object_->handle_pose(sc_.human_handle);
+  if (!partner_gripping_) {
+    const bool go = ps.grip_time >= 0 ? t >= ps.grip_time : (t_robot_closed_ >= 0 && t >= t_robot_closed_ + ps.grip_delay);
+    if (!go) return;
+    human_->reset(h);
+    partner_gripping_ = true;
+    carry_.partner_grip_t = t;
+  }
+  using fsm::State;
+  const State s = static_cast<State>(fsm_state_ < 0 ? 0 : fsm_state_);
+  if (s == State::kLift || s == State::kCarry) human_->set_lift(ps.lift, ps.lift_speed);
+  if (s == State::kPlace || s == State::kRelease) human_->set_lift(0.0, ps.lift_speed);
+  if (t_release_ >= 0 && t >= t_release_ + ps.release_delay) {
+    partner_gripping_ = false;
+    partner_done_ = true;
+    carry_.partner_release_t = t;
+    return;
+  }
+  // A leader partner's walking profile counts from the robot's carry.
+  const double t_rel = t_carry_ >= 0 ? t - t_carry_ : -1.0;
+  const Wrench w = human_->update(t_rel, dt, h, object_->point_velocity(h.translation()), object_->angular_velocity());
+  object_->apply(w, h.translation());
+}
+
+app::PerceivedObject Runner::perceive() const {
+  const Plant& p = *plant_;
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  double cs = 0, sn = 0;
+  int n = 0;
+  for (const auto& foot : p.settings().build.feet) {
+    const FrameDesc* fr = p.description().frame(foot.body);
+    if (!fr) continue;
+    const Eigen::Isometry3d T = p.robot().body_pose(fr->body) * fr->pose;
+    mid += T * foot.sole_center;
+    const Eigen::Vector3d x = T.linear().col(0);
+    const double yaw = std::atan2(x.y(), x.x());
+    cs += std::cos(yaw);
+    sn += std::sin(yaw);
+    ++n;
+  }
+  app::PerceivedObject o;
+  if (n == 0) return o;
+  mid /= n;
+  Eigen::Isometry3d S = Eigen::Isometry3d::Identity();
+  S.linear() = Eigen::AngleAxisd(std::atan2(sn, cs), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  S.translation() = Eigen::Vector3d(mid.x(), mid.y(), 0.0);
+  Eigen::Isometry3d O = object_->pose();
+  O.translation() += O.linear() * bounding_center(object_->spec());
+  const Eigen::Isometry3d rel = S.inverse() * O;
+  o.valid = true;
+  o.stamp_us = static_cast<std::uint64_t>(std::llround(p.time() * 1e6));
+  o.position = rel.translation();
+  o.orientation = Eigen::Quaterniond(rel.linear()).normalized();
+  return o;
+}
+
+void Runner::track_carry(double t, const app::TelemetryRecord& rec) {
+  if (rec.fsm_state == 255) return;
+  using fsm::State;
+  if (rec.fsm_state != fsm_state_) {
+    fsm_state_ = rec.fsm_state;
+    const State s = static_cast<State>(fsm_state_);
+    carry_.states.push_back({fsm::to_string(s), t});
+    const Eigen::Vector3d o = object_ ? Eigen::Vector3d(object_->pose().translation()) : Eigen::Vector3d::Zero();
+    if (s == State::kCarry && t_carry_ < 0) {
+      t_carry_ = t;
+      carry_start_obj_ = o;
+    }
+    if (s == State::kPlace && t_carry_ >= 0) carry_.carry_travel = (o - carry_start_obj_).head<2>().norm();
+    if (s == State::kRelease) t_release_ = t;
+  }
+  const State s = static_cast<State>(fsm_state_);
+  if (human_ && partner_gripping_ && (s == State::kLift || s == State::kCarry || s == State::kPlace)) {
+    const Eigen::Vector3d f = human_->last_wrench().f;
+    carry_.force_max = std::max(carry_.force_max, f.norm());
+    if (s == State::kCarry) {
+      force_sum_ += f.norm();
+      force_h_sum_ += f.head<2>().norm();
+      ++force_n_;
+    }
+  }
+  if (object_) {
+    const Eigen::Isometry3d op = object_->pose();
+    carry_.object_lift_max = std::max(carry_.object_lift_max, op.translation().z() - carry_.object_rest_z);
+    const double tilt = std::acos(std::clamp(op.linear()(2, 2), -1.0, 1.0));
+    carry_.object_tilt_max = std::max(carry_.object_tilt_max, tilt);
+    if (op.translation().z() < carry_.object_rest_z - 0.05 || tilt > 0.35) carry_.dropped = true;
+  }
+}
+
+void Runner::finish_carry(RunSummary& sum) const {
+  CarryFigures c = carry_;
+  c.enabled = true;
+  const auto& stage = firmware_->app().carry();
+  c.case_name = fsm::to_string(stage.settings().task.case_id);
+  c.role = fsm::to_string(stage.settings().task.role);
+  c.fsm_faults = stage.output().faults.total();
+  if (c.fsm_faults > 0) {
+    c.last_fault = fsm::to_string(stage.output().faults.last);
+    c.last_fault_from = fsm::to_string(stage.output().faults.last_from);
+  }
+  c.final_state = fsm::to_string(stage.output().state);
+  if (object_) {
+    c.object_final_height_error = object_->pose().translation().z() - c.object_rest_z;
+    c.object_final_speed = object_->velocity().norm();
+    c.object_travel = (object_->pose().translation() - object_start_.translation()).head<2>().norm();
+  }
+  if (force_n_ > 0) {
+    c.force_mean = force_sum_ / static_cast<double>(force_n_);
+    c.force_horizontal_mean = force_h_sum_ / static_cast<double>(force_n_);
+  }
+  sum.carry = c;
+  if (sc_.grasp_by_gripper) {
+    int closed = 0;
+    for (const auto& e : c.grasps) closed += e.t_closed >= 0 ? 1 : 0;
+    sum.grasped = closed >= static_cast<int>(sc_.grasp_hands.size());
+  }
+}
+
 void Runner::tick() {
+  if (firmware_ && sc_.carry) {
+    // Operator commands due, and this frame's perception (the object relative to the robot).
+    const double t = plant_->time();
+    while (next_carry_event_ < sc_.carry_events.size() && sc_.carry_events[next_carry_event_].t <= t + 1e-9)
+      firmware_->app().carry_request(sc_.carry_events[next_carry_event_++].request);
+    if (object_) firmware_->app().perceive_object(perceive());
+  }
   if (firmware_) {
     // Lockstep: the board's wait steps the plant, then one minor frame of the executive.
     firmware_->step(plant_->time());
@@ -459,7 +689,10 @@ void Runner::log_firmware_columns(std::vector<std::string>& c) const {
                         "fw_com_est_x", "fw_com_est_y", "fw_zmp_ref_x", "fw_zmp_ref_y", "fw_zmp_est_x", "fw_zmp_est_y",
                         "zmp_x", "zmp_y", "fw_dcm_err_x", "fw_dcm_err_y", "fw_hext_fx", "fw_hext_fy", "fw_hext_fz",
                         "fw_hext_nx", "fw_hext_ny", "fw_hext_nz", "fw_lfoot_x", "fw_lfoot_y", "fw_rfoot_x", "fw_rfoot_y",
-                        "fw_encoder_err", "fw_qp_iterations"})
+                        "fw_encoder_err", "fw_qp_iterations", "fsm_state", "fsm_gripper", "fsm_fault_mask", "fsm_frame_error",
+                        "fw_rhand_x", "fw_rhand_y", "fw_rhand_z", "fw_lhand_x", "fw_lhand_y", "fw_lhand_z",
+                        "fw_rhand_ref_x", "fw_rhand_ref_y", "fw_rhand_ref_z", "fw_lhand_ref_x", "fw_lhand_ref_y",
+                        "fw_lhand_ref_z", "rhand_x", "rhand_y", "rhand_z", "lhand_x", "lhand_y", "lhand_z"})
     c.push_back(a);
   for (int i = 0; i < exec::kTaskCount; ++i) c.push_back(std::string("us_") + exec::to_string(static_cast<exec::TaskId>(i)));
 }
@@ -485,7 +718,22 @@ void Runner::log_firmware_row(std::vector<double>& r) const {
                    zest.y(), metrics_.zmp().x(), metrics_.zmp().y(), m.dcm_error[0], m.dcm_error[1]})
     r.push_back(v);
   for (double v : m.h_ext) r.push_back(v);
-  for (double v : {lf.x(), lf.y(), rf.x(), rf.y(), m.encoder_error, double(m.qp_iterations)}) r.push_back(v);
+  for (double v : {lf.x(), lf.y(), rf.x(), rf.y(), m.encoder_error, double(m.qp_iterations),
+                   m.fsm_state == 255 ? -1.0 : double(m.fsm_state), double(m.gripper), double(m.fsm_fault_mask),
+                   m.fsm_frame_error})
+    r.push_back(v);
+  // Grasp frames and their set points (firmware, mapped into the plant's world), and the palms (plant).
+  for (const auto* src : {&m.hand_pos, &m.hand_target})
+    for (int h = 0; h < 2; ++h) {
+      const double q[3] = {(*src)[h][0], (*src)[h][1], (*src)[h][2]};
+      const Eigen::Vector3d w = metrics_.aligned() ? metrics_.to_plant(q) : Eigen::Vector3d(q[0], q[1], q[2]);
+      for (int i = 0; i < 3; ++i) r.push_back(w(i));
+    }
+  for (bool right : {true, false}) {
+    const Eigen::Vector3d w =
+        (plant_->frame_pose(right ? "rhsensor" : "lhsensor") * palm_offset(right)).translation();
+    for (int i = 0; i < 3; ++i) r.push_back(w(i));
+  }
   for (int i = 0; i < exec::kTaskCount; ++i)
     r.push_back(1e-3 * static_cast<double>(firmware_->last_task_ns(static_cast<exec::TaskId>(i))));
 }
@@ -551,6 +799,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
         std::int64_t frame_ns = 0;
         for (int i = 0; i < exec::kTaskCount; ++i) frame_ns += firmware_->last_task_ns(static_cast<exec::TaskId>(i));
         metrics_.add(t, p, rec, human_.get(), frame_ns, sc_.duration);
+        if (sc_.carry) track_carry(t, rec);
       }
     }
     const Eigen::Isometry3d base = p.robot().body_pose(0);
@@ -622,6 +871,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
                 static_cast<int>(grasp_ids_.size()) == static_cast<int>(sc_.grasp_hands.size());
   sum.grasp_message = grasp_message_;
   if (firmware_) fill_firmware_summary(sum);
+  if (firmware_ && sc_.carry) finish_carry(sum);
   if (object_) sum.object_travel = (object_->pose().translation() - object_start_.translation()).head<2>().norm();
   const hal::BusHealth& h = board_.health();
   sum.board_frames_ok = h.frames_ok;

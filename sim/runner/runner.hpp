@@ -44,6 +44,41 @@ struct TaskTiming {
   double min_us = 0, mean_us = 0, max_us = 0, p99_upper_us = 0, budget_us = 0;
 };
 
+/// A run of the firmware's carrying FSM (controller.carry): what it did, from its telemetry and
+/// the plant's ground truth.
+struct CarryStateVisit {
+  std::string state;
+  double t = 0;  ///< [s] entry (simulated time)
+};
+struct GraspEvent {
+  std::string hand;          ///< "right", "left"
+  double t_closed = -1;      ///< [s] the weld was made (-1: never)
+  double alignment_error_m = 0;  ///< palm origin to handle at closing [m]
+  double t_opened = -1;      ///< [s] the gripper opened (-1: still closed)
+};
+struct CarryFigures {
+  bool enabled = false;
+  std::string case_name, role;
+  std::vector<CarryStateVisit> states;  ///< every state entered, in order
+  std::vector<GraspEvent> grasps;
+  std::string grasp_failures;  ///< gripper closed on nothing: the hand was out of capture
+  double partner_grip_t = -1, partner_release_t = -1;  ///< [s]
+  double object_rest_z = 0;      ///< [m] object height (body frame) at the start
+  double object_lift_max = 0;    ///< [m] highest object height above the rest height
+  double object_tilt_max = 0;    ///< [rad] largest tilt of the object's z axis
+  double object_final_height_error = 0;  ///< [m] final height - rest height
+  double object_final_speed = 0;  ///< [m/s]
+  double carry_travel = 0;       ///< [m] object xy displacement from the carry's entry to the place's entry
+  double object_travel = 0;      ///< [m] object xy displacement over the run
+  double force_max = 0;          ///< [N] partner |f| on the object while carrying (lift .. place)
+  double force_mean = 0;         ///< [N] mean partner |f| over the carry state
+  double force_horizontal_mean = 0;  ///< [N] mean partner |f_xy| over the carry state
+  bool dropped = false;          ///< the object fell below its rest height or tipped over
+  unsigned fsm_faults = 0;       ///< fault transitions taken
+  std::string last_fault, last_fault_from;  ///< the last fault taken and the state it left
+  std::string final_state;
+};
+
 struct RunSummary {
   std::string scenario;
   std::string controller;         ///< "firmware" (fw/app under fw/exec) or "posture_hold"
@@ -81,6 +116,7 @@ struct RunSummary {
   std::string final_phase;
   long mode_rejections = 0;
   FirmwareFigures fw;
+  CarryFigures carry;
   std::vector<TaskTiming> tasks;
   TaskTiming frame;
   std::string to_json() const;
@@ -117,6 +153,13 @@ class Runner {
   void plant_frame();
   void before_step();
   void try_grasp();
+  /// Carrying FSM runs: the gripper-driven grasp model and the partner's script (before each step).
+  void gripper_grasps();
+  void partner_script(double t);
+  /// The object frame O relative to the robot's stance (sole midpoint, mean foot yaw): perception.
+  app::PerceivedObject perceive() const;
+  void track_carry(double t, const app::TelemetryRecord& rec);
+  void finish_carry(RunSummary& sum) const;
   void log_columns(RunLog& log) const;
   void log_row(RunLog& log) const;
   void log_firmware_columns(std::vector<std::string>& c) const;
@@ -134,6 +177,16 @@ class Runner {
   Eigen::Isometry3d object_start_ = Eigen::Isometry3d::Identity();
   std::vector<int> grasp_ids_;
   bool grasp_done_ = false;
+  // carrying FSM runs
+  std::vector<int> hand_grasp_;          ///< per sc_.grasp_hands: attachment id or -1
+  std::size_t next_carry_event_ = 0;
+  int fsm_state_ = -1;                   ///< last telemetry fsm_state
+  double t_robot_closed_ = -1, t_release_ = -1, t_carry_ = -1;
+  bool partner_gripping_ = false, partner_done_ = false;
+  Eigen::Vector3d carry_start_obj_ = Eigen::Vector3d::Zero();
+  double force_sum_ = 0, force_h_sum_ = 0;
+  long force_n_ = 0;
+  CarryFigures carry_;
   std::string grasp_message_;
   std::vector<double> q0_, q_target_;
   std::vector<int> bus_of_model_;

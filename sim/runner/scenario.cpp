@@ -135,6 +135,86 @@ void parse_modes(const YAML::Node& n, Scenario& sc) {
   }
 }
 
+// controller.carry: {case, role, variant, lead_velocity: [vx, vy, yaw_rate], carry_distance,
+// half_extents, commands: [{t, request: start|place|reset|leader|follower}], fsm: {...}}
+void parse_carry(Section c, Scenario& sc) {
+  using namespace cocarry::fsm;
+  sc.carry = true;
+  app::CarrySettings& cs = sc.carry_settings;
+  cs.enabled = true;
+  const std::string name = c.string("case", "");
+  bool found = false;
+  for (int i = 0; i < kCaseCount; ++i)
+    if (name == kCarryCases[i].name) {
+      cs.task = default_task(static_cast<CaseId>(i));
+      found = true;
+    }
+  if (!found)
+    fail(c.has("case") ? c.get("case") : c.node(),
+         "key 'controller.carry.case': expected table, pipe_shoulder, stretcher, bucket, pipe_side or pipe_front, got '" + name + "'");
+  if (c.has("role")) {
+    const std::string r = c.string("role", "");
+    if (r == "leader") cs.task.role = Role::kLeader;
+    else if (r == "follower") cs.task.role = Role::kFollower;
+    else fail(c.get("role"), "key 'controller.carry.role': expected leader or follower");
+  }
+  if (c.has("variant")) {
+    const std::string v = c.string("variant", "");
+    if (v == "two_handed") cs.task.variant = HandVariant::kTwoHanded;
+    else if (v == "one_handed") cs.task.variant = HandVariant::kOneHanded;
+    else fail(c.get("variant"), "key 'controller.carry.variant': expected two_handed or one_handed");
+  }
+  if (c.has("half_extents")) {
+    cs.task.half_extents = as_vec3(c.get("half_extents"), "controller.carry.half_extents");
+    sc.carry_half_extents_given = true;
+  }
+  if (c.has("lead_velocity")) {
+    const Eigen::Vector3d v = as_vec3(c.get("lead_velocity"), "controller.carry.lead_velocity");
+    cs.lead_vx = v.x();
+    cs.lead_vy = v.y();
+    cs.lead_yaw_rate = v.z();
+  }
+  cs.carry_distance = c.non_negative("carry_distance", cs.carry_distance);
+  cs.hand_orientation = c.string("hand_targets", "pose") == "pose";
+  if (c.has("hand_targets") && c.string("hand_targets", "") != "pose" && c.string("hand_targets", "") != "position")
+    fail(c.get("hand_targets"), "key 'controller.carry.hand_targets': expected pose or position");
+  if (c.has("fsm")) {
+    Section f(c.get("fsm"), "controller.carry.fsm");
+    FsmSettings& fs = cs.fsm;
+    fs.approach_gain = f.positive("approach_gain", fs.approach_gain);
+    fs.approach_max_speed = f.positive("approach_max_speed", fs.approach_max_speed);
+    fs.stance_position_tolerance = f.positive("stance_position_tolerance", fs.stance_position_tolerance);
+    fs.quasi_static_com_speed = f.positive("quasi_static_com_speed", fs.quasi_static_com_speed);
+    fs.force_max = f.positive("force_max", fs.force_max);
+    f.finish();
+  }
+  if (c.has("commands")) {
+    const YAML::Node n = c.get("commands");
+    if (!n.IsSequence()) fail(n, "key 'controller.carry.commands': expected a list of {t, request}");
+    double last = -1e300;
+    for (const auto& e : n) {
+      Section m(e, "controller.carry.commands[]");
+      CarryEvent ev;
+      ev.t = m.non_negative("t", 0);
+      if (ev.t < last) fail(e, "key 'controller.carry.commands[].t': times must not decrease");
+      last = ev.t;
+      const std::string r = m.string("request", "");
+      if (r == "start") ev.request = app::CarryRequest::kStart;
+      else if (r == "place") ev.request = app::CarryRequest::kPlace;
+      else if (r == "reset") ev.request = app::CarryRequest::kReset;
+      else if (r == "leader") ev.request = app::CarryRequest::kLeader;
+      else if (r == "follower") ev.request = app::CarryRequest::kFollower;
+      else fail(e, "key 'controller.carry.commands[].request': expected start, place, reset, leader or follower");
+      m.finish();
+      sc.carry_events.push_back(ev);
+    }
+  }
+  const Status st = cs.validate();
+  if (!ok(st)) fail(c.node(), std::string("controller.carry: the firmware refuses this carry (") + to_string(st) +
+                                  "; body-grasp cases need body frames the firmware robot's model does not have)");
+  c.finish();
+}
+
 // pushes: [{t, duration, force: [fx, fy, fz]}, ...] on the pelvis, world axes.
 void parse_pushes(const YAML::Node& n, Scenario& sc) {
   if (!n.IsSequence()) fail(n, "key 'pushes': expected a list of {t, duration, force}");
@@ -188,6 +268,7 @@ void parse_object(Section s, Scenario& sc) {
   sc.object.mass = s.positive("mass", sc.object.mass);
   if (s.has("size")) sc.object.size = as_vec3(s.get("size"), "object.size");
   sc.object.friction = s.positive("friction", sc.object.friction);
+  if (kind == ObjectKind::kTable) sc.object.table_height = s.positive("height", sc.object.table_height);
   const std::string section = s.string("section", "round");
   if (section != "round" && section != "square") fail(s.get("section"), "key 'object.section': expected round or square");
   sc.object.square_section = section == "square";
@@ -225,6 +306,9 @@ void parse_object(Section s, Scenario& sc) {
       }
     }
     sc.grasp_time = g.non_negative("time", 0.0);
+    const std::string by = g.string("by", "time");
+    if (by != "time" && by != "gripper") fail(g.get("by"), "key 'object.grasp.by': expected time or gripper");
+    sc.grasp_by_gripper = by == "gripper";
     sc.grasp_capture = g.positive("capture_distance", sc.grasp_capture);
     sc.point_second_hand = g.string("second_hand", "point") == "point";
     const std::string first = g.string("first_hand", "weld");
@@ -255,6 +339,17 @@ void parse_human(Section s, Scenario& sc) {
   h.accel = s.positive("accel", h.accel);
   h.start = s.non_negative("start", h.start);
   h.follower_damping = s.positive("follower_damping", h.follower_damping);
+  if (s.has("cooperate")) {
+    Section c(s.get("cooperate"), "human.cooperate");
+    PartnerScript& p = sc.partner;
+    p.enabled = true;
+    p.grip_time = c.number("grip_time", p.grip_time);
+    p.grip_delay = c.non_negative("grip_delay", p.grip_delay);
+    p.lift = c.number("lift", p.lift);
+    p.lift_speed = c.positive("lift_speed", p.lift_speed);
+    p.release_delay = c.non_negative("release_delay", p.release_delay);
+    c.finish();
+  }
   if (s.has("pauses")) {
     const YAML::Node p = s.get("pauses");
     if (!p.IsSequence()) fail(p, "key 'human.pauses': expected a list of [t0, t1]");
@@ -315,6 +410,10 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
       fail(c.get("kind"), "key 'controller.kind': expected 'firmware' or 'posture_hold', got '" + kind + "'");
     }
     if (c.has("modes")) parse_modes(c.get("modes"), sc);
+    if (c.has("carry")) {
+      if (c.has("modes")) fail(c.get("carry"), "'controller.carry' and 'controller.modes' exclude each other (the FSM owns the mode)");
+      parse_carry(Section(c.get("carry"), "controller.carry"), sc);
+    }
     sc.ramp_time = c.non_negative("ramp_time", sc.ramp_time);
     if (c.has("tuning")) {
       Section t(c.get("tuning"), "controller.tuning");
@@ -329,6 +428,10 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
       f.offset_leak_time = t.number("offset_leak_time", f.offset_leak_time);
       f.com_stiffness = t.number("com_stiffness", f.com_stiffness);
       f.follower_damping = t.number("follower_damping", f.follower_damping);
+      f.grasp_weight = t.number("grasp_weight", f.grasp_weight);
+      f.grasp_stiffness = t.number("grasp_stiffness", f.grasp_stiffness);
+      f.posture_weight = t.number("posture_weight", f.posture_weight);
+      f.posture_stiffness = t.number("posture_stiffness", f.posture_stiffness);
       t.finish();
     }
     if (c.has("target")) sc.target_posture = joint_map(c.get("target"), "controller.target");

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fw/app/carry_stage.hpp"
 #include "fw/app/mode.hpp"
 #include "sim/human/human_partner.hpp"
 #include "sim/objects/carried_object.hpp"
@@ -33,6 +34,29 @@ struct FirmwareTuning {
   int external_forces = -1;             ///< measured hand forces in the WBC dynamics: 0 off, 1 on
   double com_stiffness = NAN;           ///< WBC CoM task K [1/s^2]
   double follower_damping = NAN;        ///< WPG follower impedance B (eq. 17), both axes [N s/m]
+  double grasp_weight = NAN;            ///< WBC grasp set-point task weight w_grasp
+  double grasp_stiffness = NAN;         ///< WBC grasp task K [1/s^2]
+  double posture_weight = NAN;          ///< WBC posture task weight w_posture (eq. 28)
+  double posture_stiffness = NAN;       ///< WBC posture task K [1/s^2]
+};
+
+/// An operator command to the firmware's carrying FSM at a scenario time.
+struct CarryEvent {
+  double t = 0;  ///< [s]
+  app::CarryRequest request = app::CarryRequest::kStart;
+};
+
+/// The simulated partner's part in a carrying-FSM run (human.cooperate): it grips its handle when
+/// the robot's grasp has closed (or at a scripted time), lifts and lowers its end with the robot,
+/// lets go when the robot releases. A leader partner's start and pauses count from the robot's
+/// carry (the moment the lifted object is ready to go).
+struct PartnerScript {
+  bool enabled = false;
+  double grip_time = -1;       ///< [s] scripted grip time; < 0: when every robot hand grasp has closed
+  double grip_delay = 0.0;     ///< [s] after the robot's grasp closed
+  double lift = 0.10;          ///< [m] its hand rises by this much when the robot lifts (lowered at the place)
+  double lift_speed = 0.15;    ///< [m/s]
+  double release_delay = 0.3;  ///< [s] lets go this long after the robot's release started
 };
 
 /// A horizontal (or any) force on the pelvis for a while: a push.
@@ -53,6 +77,11 @@ struct Scenario {
   ControllerKind controller = ControllerKind::kFirmware;
   // firmware controller
   std::vector<ScheduledMode> modes;  ///< in time order; the first one at t <= 0 is the initial mode
+  /// controller.carry: the firmware's carrying FSM drives the robot (no modes then).
+  bool carry = false;
+  app::CarrySettings carry_settings{};
+  bool carry_half_extents_given = false;  ///< else derived from the object
+  std::vector<CarryEvent> carry_events;
   double ramp_time = 1.0;            ///< [s] the firmware's start-up ramp to its standing posture
   FirmwareTuning tuning;
   /// [s] window of the summary's com_rel_feet_start (default: 0.5 .. 1.0 s after activation).
@@ -72,6 +101,9 @@ struct Scenario {
   bool point_second_hand = true;        ///< second hand: point grasp (true) or a second weld
   bool point_first_hand = false;        ///< first hand: weld (false) or point grasp (force only: statically determinate loads)
   double grasp_capture = 0.06;           ///< [m] a hand farther than this from its handle fails to grasp
+  /// object.grasp.by: gripper: the firmware's gripper command makes and breaks the grasp at run
+  /// time (a hand closes when within grasp_capture of its handle); time: at grasp_time (plant tests).
+  bool grasp_by_gripper = false;
   bool object_pose_given = false;
   Eigen::Vector3d object_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d object_rpy = Eigen::Vector3d::Zero();
@@ -79,6 +111,7 @@ struct Scenario {
   bool has_human = false;
   HumanSettings human;
   std::string human_handle = "human";
+  PartnerScript partner;
   // tip-over guard: stop the run cleanly (status "dragged") before a posture-holding robot is
   // pulled over, instead of letting it fall (docs/sim.md)
   bool guard = true;

@@ -27,3 +27,8 @@ if(TARGET cocarry_app)
                    LABELS host slow TIMEOUT 600)
   cocarry_add_benchmark(bench_firmware_tick SOURCES bench_firmware_tick.cpp DEPS cocarry_sim_runner)
 endif()
+# The carrying FSM in the loop: one scenario per case that passes end to end (docs/sim.md).
+if(TARGET cocarry_app)
+  cocarry_add_test(test_sim_carry SOURCES carry_test.cpp DEPS cocarry_sim_runner cocarry_alloc_guard
+                   LABELS host slow TIMEOUT 900)
+endif()

@@ -1,0 +1,90 @@
+// The carrying FSM drives the SIL robot end to end (fw/app's carrying stage over fw/exec, the SIL
+// board's bus frames, the Bullet plant; the gripper-driven grasp model and the cooperating partner
+// of sim/runner): the robot starts away from the object, walks to it, grasps, lifts with the
+// partner, carries, places and releases. Checked from the run summary (the plant's ground truth
+// and the firmware's telemetry): the FSM's states in Fig. 3's order, no fault, no fall, no heap
+// allocation inside the firmware's tasks, no overrun, the grasp made within the capture distance
+// and opened again, the object lifted, carried >= 2 m, set down upright and not dropped.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "fw/core/testing/alloc_guard.hpp"
+#include "sim/runner/runner.hpp"
+
+using namespace cocarry::sim;
+
+namespace {
+
+RunSummary run_file(const std::string& file, Scenario* out = nullptr) {
+  set_allocation_probe(+[]() -> std::uint64_t { return cocarry::testing::allocation_totals().allocations; });
+  Scenario sc;
+  std::string err;
+  EXPECT_TRUE(load_scenario(std::string(COCARRY_SIM_SCENARIO_DIR) + "/" + file, sc, err)) << err;
+  if (out) *out = sc;
+  auto r = Runner::create(sc, err);
+  EXPECT_TRUE(r) << err;
+  if (!r) return RunSummary{};
+  const RunSummary s = r->run(RunOptions{}, nullptr);
+  const CarryFigures& c = s.carry;
+  std::printf("%s: fell %d, allocations %lld, final state %s, faults %u, carry travel %.3f m, robot travel %.3f m, "
+              "lift max %.3f m, tilt max %.3f rad, final height error %.4f m, partner force max %.1f N mean %.1f N "
+              "(horizontal %.1f N), ZMP margin min %.4f m, com RMS %.1f mm, tick max %.0f us\n",
+              file.c_str(), s.fell, s.allocations_after_init, c.final_state.c_str(), c.fsm_faults, c.carry_travel,
+              s.fw.travel_m, c.object_lift_max, c.object_tilt_max, c.object_final_height_error, c.force_max, c.force_mean,
+              c.force_horizontal_mean, s.fw.zmp_margin_min_m, s.fw.com_rms_mm, s.fw.tick_us_max);
+  for (const auto& v : c.states) std::printf("  %7.3f s  %s\n", v.t, v.state.c_str());
+  for (const auto& g : c.grasps)
+    std::printf("  grasp %s closed %.3f s (alignment %.4f m), opened %.3f s\n", g.hand.c_str(), g.t_closed,
+                g.alignment_error_m, g.t_opened);
+  return s;
+}
+
+void expect_complete_carry(const RunSummary& s, const Scenario& sc, double min_travel) {
+  EXPECT_EQ(s.controller, "firmware");
+  EXPECT_FALSE(s.fell);
+  EXPECT_FALSE(s.safe_stopped) << s.safe_stop_reason;
+  EXPECT_EQ(s.final_phase, "active");
+  EXPECT_EQ(s.allocations_after_init, 0);
+  EXPECT_EQ(s.fw.controller_fault_ticks, 0);
+  EXPECT_EQ(s.mode_rejections, 0);
+  for (const TaskTiming& t : s.tasks) EXPECT_EQ(t.overruns, 0u) << t.name;
+  EXPECT_EQ(s.frame.overruns, 0u);
+  const CarryFigures& c = s.carry;
+  ASSERT_TRUE(c.enabled);
+  EXPECT_EQ(c.fsm_faults, 0u);
+  // Fig. 3's order, each state once, back to idle.
+  const std::vector<std::string> order = {"idle", "walk_to_object", "pregrasp", "squeeze", "lift",
+                                          "carry", "place", "release", "idle"};
+  ASSERT_EQ(c.states.size(), order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    EXPECT_EQ(c.states[i].state, order[i]) << i;
+    if (i > 0) EXPECT_GT(c.states[i].t, c.states[i - 1].t) << order[i];
+  }
+  // Every hand closed within the capture distance (the grasp model) and opened at the release.
+  EXPECT_TRUE(s.grasped);
+  EXPECT_EQ(c.grasps.size(), sc.grasp_hands.size());
+  for (const auto& g : c.grasps) {
+    EXPECT_LE(g.alignment_error_m, sc.grasp_capture) << g.hand;
+    EXPECT_GT(g.t_closed, 0.0) << g.hand;
+    EXPECT_GT(g.t_opened, g.t_closed) << g.hand;
+  }
+  // The object: lifted (most of the FSM's lift height), carried, set down upright, not dropped.
+  EXPECT_FALSE(c.dropped);
+  EXPECT_GT(c.object_lift_max, 0.05);
+  EXPECT_GE(c.carry_travel, min_travel);
+  EXPECT_LT(c.object_tilt_max, 0.2);
+  EXPECT_NEAR(c.object_final_height_error, 0.0, 0.03);
+  EXPECT_LT(c.object_final_speed, 0.05);
+  EXPECT_LT(c.force_max, 250.0);
+}
+
+}  // namespace
+
+TEST(SimCarry, TableLeaderWalksGraspsLiftsCarriesPlacesReleases) {
+  Scenario sc;
+  const RunSummary s = run_file("carry_table.yaml", &sc);
+  expect_complete_carry(s, sc, 2.0);
+}
