@@ -216,6 +216,26 @@ class CarryStage {
     const fsm::FsmOutput& o = fsm_.output();
     return o.grasp_count > 0 ? fsm::max_frame_error(in_, o.grasp, o.grasp_count) : 0.0;
   }
+  /// [m] mean height error (set point - frame) of the hands the problem servos this tick: the
+  /// grasp set points (pregrasp, squeeze, release) or the anchor's object set point (lift, place);
+  /// 0 otherwise. manip: this tick's references (manipulation()).
+  double hand_height_error(const wbc::ManipulationReference<S>& manip) const {
+    const fsm::FsmOutput& o = fsm_.output();
+    const wbc::WbcState w = wbc_state();
+    if (w == wbc::WbcState::kHoldLift || w == wbc::WbcState::kHoldPlace) {
+      return static_cast<double>(manip.object.p.z()) - hand_p_[0].z();
+    }
+    if (w != wbc::WbcState::kPregrasp && w != wbc::WbcState::kSqueeze && w != wbc::WbcState::kRelease) return 0.0;
+    double e = 0.0;
+    int n = 0;
+    for (int k = 0; k < o.grasp_count && k < fsm::kMaxGraspPoints; ++k) {
+      const int i = fsm::wrist_sensor_index(o.grasp[k].frame);
+      if (i < 0) continue;
+      e += o.grasp[k].position.z() - hand_p_[i].z();
+      ++n;
+    }
+    return n > 0 ? e / n : 0.0;
+  }
   /// Grasp frame position [right, left] (model state, this tick's forward kinematics).
   const Eigen::Vector3d& hand_position(int i) const { return hand_p_[i]; }
 

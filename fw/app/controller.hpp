@@ -164,6 +164,7 @@ class Controller {
   Status activate(const exec::FrameContext& ctx);
   void free_com_height();
   static constexpr S kComHeightRate = S(0.015);  ///< [m/s] CoM height offset back to the WPG's c_z
+  static constexpr S kComHeightLead = S(0.04);   ///< [m] saturation of the hands' height error the CoM follows
   wbc::WbcState fsm_state() const {
     if (carry_.enabled()) return carry_.wbc_state();
     return walking_.mode().hold ? wbc::WbcState::kHoldDoubleSupport : wbc::WbcState::kDoubleSupport;

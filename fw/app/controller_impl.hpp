@@ -179,11 +179,15 @@ Status Controller<Board, S>::whole_body(const exec::FrameContext& ctx) {
 
 template <class Board, typename S>
 void Controller<Board, S>::free_com_height() {
-  // The standing manipulation subtasks (pregrasp, squeeze, lift, place, release) leave the CoM
-  // height free: its set point follows the model's CoM, so the legs bend when the hands reach down
-  // (with the WPG's constant c_z the QP straightened the legs to hold the CoM up and the hands
-  // stopped 4 cm above a 0.73 m table top). Walking subtasks need the WPG's c_z (LIPM): the offset
-  // returns to zero at kComHeightRate, below the FSM's quasi-static speed.
+  // The standing manipulation subtasks (pregrasp, squeeze, lift, place, release) move the CoM
+  // height with the hands: its set point is the model's CoM plus half the hands' height error
+  // (saturated), so the body goes down when the hands reach down. With the WPG's constant c_z the
+  // QP straightened the legs to hold the CoM up and the hands stopped 4 cm above a 0.73 m table
+  // top; with a set point that only followed the CoM, the CoM task (as heavy as the hand tasks)
+  // still resisted every vertical acceleration and a placed table hung 2 cm above the floor.
+  // While the object is held and walked, the height the lift left is kept (the held hands keep
+  // theirs); without an object the offset returns to the WPG's c_z (LIPM) at kComHeightRate,
+  // below the FSM's quasi-static speed.
   const wbc::WbcState s = carry_.wbc_state();
   const bool manipulating = s == wbc::WbcState::kPregrasp || s == wbc::WbcState::kRelease ||
                             s == wbc::WbcState::kSqueeze || s == wbc::WbcState::kHoldLift ||
@@ -191,7 +195,8 @@ void Controller<Board, S>::free_com_height() {
   const S c_z = ref_.com_pos.z();
   const bool holding = carry_.output().hold;
   if (manipulating) {
-    com_z_offset_ = estimator_.output().com_model.z() - c_z;
+    const S e = std::clamp(static_cast<S>(carry_.hand_height_error(manip_)), -kComHeightLead, kComHeightLead);
+    com_z_offset_ = estimator_.output().com_model.z() + S(0.5) * e - c_z;
     ref_.com_vel.z() = S(0);
   } else if (holding) {
     ref_.com_vel.z() = S(0);  // carrying: the height the lift left (the held hands keep theirs)
@@ -274,6 +279,10 @@ Status Controller<Board, S>::publish(const exec::FrameContext& ctx) {
     r.fsm_faults = f.faults.total();
     r.fsm_entry_tick = f.state_entry_tick;
     r.fsm_frame_error = carry_.frame_error();
+    for (int i = 0; i < 3; ++i) {
+      r.anchor_target[i] = static_cast<double>(manip_.object.p(i));
+      r.object_est[i] = carry_.inputs().object.position(i);
+    }
     for (int h = 0; h < 2; ++h)
       for (int i = 0; i < 3; ++i) {
         r.hand_target[h][i] = static_cast<double>(manip_.grasp[h].p(i));

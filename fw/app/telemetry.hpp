@@ -60,6 +60,8 @@ struct TelemetryRecord {
   double fsm_frame_error = 0;        ///< [m] largest grasp frame to target distance (0: no target)
   double hand_target[2][3] = {{0, 0, 0}, {0, 0, 0}};  ///< [m] grasp set points [right, left] sent to the WBC
   double hand_pos[2][3] = {{0, 0, 0}, {0, 0, 0}};     ///< [m] grasp frames (model state) [right, left]
+  double anchor_target[3] = {0, 0, 0};  ///< [m] the WBC's object set point (anchor hand, lift / place)
+  double object_est[3] = {0, 0, 0};     ///< [m] the object position the FSM reads (perceived / from the hands)
 };
 
 inline constexpr std::uint32_t kTelemetryCapacity = 256;  ///< 1.28 s of ticks

@@ -108,8 +108,9 @@ std::string RunSummary::to_json() const {
     o << b;
     std::snprintf(b, sizeof b,
                   "    \"object_rest_z_m\": %.4f, \"object_lift_max_m\": %.4f, \"object_tilt_max_rad\": %.4f, "
-                  "\"object_final_height_error_m\": %.4f, \"object_final_speed\": %.4f,\n",
-                  c.object_rest_z, c.object_lift_max, c.object_tilt_max, c.object_final_height_error, c.object_final_speed);
+                  "\"object_final_height_error_m\": %.4f, \"object_final_speed\": %.4f, \"object_height_at_release_m\": %.4f,\n",
+                  c.object_rest_z, c.object_lift_max, c.object_tilt_max, c.object_final_height_error, c.object_final_speed,
+                  c.object_height_at_release);
     o << b;
     std::snprintf(b, sizeof b,
                   "    \"carry_travel_m\": %.4f, \"object_travel_m\": %.4f, \"partner_force_max_N\": %.2f, "
@@ -529,7 +530,10 @@ void Runner::track_carry(double t, const app::TelemetryRecord& rec) {
       carry_start_obj_ = o;
     }
     if (s == State::kPlace && t_carry_ >= 0) carry_.carry_travel = (o - carry_start_obj_).head<2>().norm();
-    if (s == State::kRelease) t_release_ = t;
+    if (s == State::kRelease) {
+      t_release_ = t;
+      carry_.object_height_at_release = o.z() - carry_.object_rest_z;
+    }
   }
   const State s = static_cast<State>(fsm_state_);
   if (human_ && partner_gripping_ && (s == State::kLift || s == State::kCarry || s == State::kPlace)) {
@@ -692,7 +696,8 @@ void Runner::log_firmware_columns(std::vector<std::string>& c) const {
                         "fw_encoder_err", "fw_qp_iterations", "fsm_state", "fsm_gripper", "fsm_fault_mask", "fsm_frame_error",
                         "fw_rhand_x", "fw_rhand_y", "fw_rhand_z", "fw_lhand_x", "fw_lhand_y", "fw_lhand_z",
                         "fw_rhand_ref_x", "fw_rhand_ref_y", "fw_rhand_ref_z", "fw_lhand_ref_x", "fw_lhand_ref_y",
-                        "fw_lhand_ref_z", "rhand_x", "rhand_y", "rhand_z", "lhand_x", "lhand_y", "lhand_z"})
+                        "fw_lhand_ref_z", "fw_anchor_ref_x", "fw_anchor_ref_y", "fw_anchor_ref_z", "fw_object_x",
+                        "fw_object_y", "fw_object_z", "rhand_x", "rhand_y", "rhand_z", "lhand_x", "lhand_y", "lhand_z"})
     c.push_back(a);
   for (int i = 0; i < exec::kTaskCount; ++i) c.push_back(std::string("us_") + exec::to_string(static_cast<exec::TaskId>(i)));
 }
@@ -729,6 +734,11 @@ void Runner::log_firmware_row(std::vector<double>& r) const {
       const Eigen::Vector3d w = metrics_.aligned() ? metrics_.to_plant(q) : Eigen::Vector3d(q[0], q[1], q[2]);
       for (int i = 0; i < 3; ++i) r.push_back(w(i));
     }
+  for (const double* src : {m.anchor_target, m.object_est}) {
+    const double q[3] = {src[0], src[1], src[2]};
+    const Eigen::Vector3d w = metrics_.aligned() ? metrics_.to_plant(q) : Eigen::Vector3d(q[0], q[1], q[2]);
+    for (int i = 0; i < 3; ++i) r.push_back(w(i));
+  }
   for (bool right : {true, false}) {
     const Eigen::Vector3d w =
         (plant_->frame_pose(right ? "rhsensor" : "lhsensor") * palm_offset(right)).translation();

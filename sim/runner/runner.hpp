@@ -68,6 +68,7 @@ struct CarryFigures {
   double object_tilt_max = 0;    ///< [rad] largest tilt of the object's z axis
   double object_final_height_error = 0;  ///< [m] final height - rest height
   double object_final_speed = 0;  ///< [m/s]
+  double object_height_at_release = 0;  ///< [m] object height above its rest height when the release began (the drop)
   double carry_travel = 0;       ///< [m] object xy displacement from the carry's entry to the place's entry
   double object_travel = 0;      ///< [m] object xy displacement over the run
   double force_max = 0;          ///< [N] partner |f| on the object while carrying (lift .. place)

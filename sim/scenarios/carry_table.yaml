@@ -2,7 +2,7 @@
 # high, 10 kg), the robot leading. The table rests on its legs 1.6 m in front of the robot; the
 # partner stands across it. The firmware's FSM (controller.carry) walks the robot to its stance,
 # puts both hands on the near short edge (pregrasp, squeeze: the SIL gripper closes when a palm is
-# within 30 mm of its handle (the FSM's contact tolerance)), lifts the table 0.10 m with the partner, carries it 2.5 m forward
+# within 12 mm of its handle), lifts the table 0.10 m with the partner, carries it 2.5 m forward
 # at 0.1 m/s (the partner is a compliant follower walking backwards), stops, places it and
 # releases it. The object's pose reaches the firmware as a perception input until it is held.
 name: carry_table
@@ -23,7 +23,7 @@ object:
   position: [1.6, 0.0, 0.73]       # body frame = top centre; the legs stand on the ground
   # handles on the top's mid-plane, 4 cm in from the near edge, at the FSM's contact points
   handles: {robot_right: [-0.56, -0.175, 0.0], robot_left: [-0.56, 0.175, 0.0], human: [0.5, 0.0, 0.0]}
-  grasp: {type: hands, hands: [right, left], by: gripper, capture_distance: 0.03}
+  grasp: {type: hands, hands: [right, left], by: gripper, capture_distance: 0.012}
 human:
   behaviour: follower
   handle: human

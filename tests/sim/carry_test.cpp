@@ -35,6 +35,8 @@ RunSummary run_file(const std::string& file, Scenario* out = nullptr) {
               file.c_str(), s.fell, s.allocations_after_init, c.final_state.c_str(), c.fsm_faults, c.carry_travel,
               s.fw.travel_m, c.object_lift_max, c.object_tilt_max, c.object_final_height_error, c.force_max, c.force_mean,
               c.force_horizontal_mean, s.fw.zmp_margin_min_m, s.fw.com_rms_mm, s.fw.tick_us_max);
+  std::printf("  object at release %.4f m above rest, partner grip %.3f s, release %.3f s\n", c.object_height_at_release,
+              c.partner_grip_t, c.partner_release_t);
   for (const auto& v : c.states) std::printf("  %7.3f s  %s\n", v.t, v.state.c_str());
   for (const auto& g : c.grasps)
     std::printf("  grasp %s closed %.3f s (alignment %.4f m), opened %.3f s\n", g.hand.c_str(), g.t_closed,
@@ -61,7 +63,9 @@ void expect_complete_carry(const RunSummary& s, const Scenario& sc, double min_t
   ASSERT_EQ(c.states.size(), order.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
     EXPECT_EQ(c.states[i].state, order[i]) << i;
-    if (i > 0) EXPECT_GT(c.states[i].t, c.states[i - 1].t) << order[i];
+    if (i > 0) {
+      EXPECT_GT(c.states[i].t, c.states[i - 1].t) << order[i];
+    }
   }
   // Every hand closed within the capture distance (the grasp model) and opened at the release.
   EXPECT_TRUE(s.grasped);
@@ -77,6 +81,8 @@ void expect_complete_carry(const RunSummary& s, const Scenario& sc, double min_t
   EXPECT_GE(c.carry_travel, min_travel);
   EXPECT_LT(c.object_tilt_max, 0.2);
   EXPECT_NEAR(c.object_final_height_error, 0.0, 0.03);
+  // Set down, not dropped from a height: the robot's end within 5 cm of the floor when released.
+  EXPECT_LT(c.object_height_at_release, 0.05);
   EXPECT_LT(c.object_final_speed, 0.05);
   EXPECT_LT(c.force_max, 250.0);
 }
