@@ -26,6 +26,7 @@ enum CollisionGroup : int {
   kGroupRobot = 1 << 6,
   kGroupObject = 1 << 7,
   kGroupBodyContact = 1 << 8,  ///< robot links that may touch a carried object (arms, torso)
+  kGroupFixture = 1 << 9,      ///< static stands a carried object rests on (they touch the object only)
 };
 
 /// A box replacing a body's mesh collision (the feet: the rsdf contact surface).

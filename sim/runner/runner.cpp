@@ -254,7 +254,18 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
     } else {
       pose.translation() = Eigen::Vector3d(sc.x + 0.6, sc.y, 0.5);
     }
-    const int mask = kGroupGround | (sc.grasp == GraspType::kBody ? kGroupBodyContact : 0);
+    for (const Stand& sd : sc.stands) {
+      auto shape = std::make_unique<btBoxShape>(btVector3(sd.size.x() / 2, sd.size.y() / 2, sd.size.z() / 2));
+      shape->setMargin(0.001);
+      btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, shape.get());
+      ci.m_startWorldTransform.setOrigin(btVector3(sd.position.x(), sd.position.y(), sd.position.z()));
+      auto body = std::make_unique<btRigidBody>(ci);
+      body->setFriction(sc.object.friction);
+      p.world().addRigidBody(body.get(), kGroupFixture, kGroupObject);
+      r->stand_shapes_.push_back(std::move(shape));
+      r->stands_.push_back(std::move(body));
+    }
+    const int mask = kGroupGround | kGroupFixture | (sc.grasp == GraspType::kBody ? kGroupBodyContact : 0);
     r->object_ = std::make_unique<CarriedObject>(p.world(), sc.object, pose, mask);
     r->object_start_ = pose;
     r->hand_grasp_.assign(sc.grasp_hands.size(), -1);
@@ -286,6 +297,7 @@ Runner::~Runner() {
     if (id >= 0) plant_->detach(id);
   human_.reset();
   object_.reset();
+  for (auto& b : stands_) plant_->world().removeRigidBody(b.get());
 }
 
 void Runner::posture_hold(const hal::SensorFrame&, double t, hal::CommandFrame& out) const {

@@ -174,6 +174,8 @@ class Runner {
   RobotDescription desc_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<CarriedObject> object_;
+  std::vector<std::unique_ptr<btCollisionShape>> stand_shapes_;
+  std::vector<std::unique_ptr<btRigidBody>> stands_;
   std::unique_ptr<HumanPartner> human_;
   Eigen::Isometry3d object_start_ = Eigen::Isometry3d::Identity();
   std::vector<int> grasp_ids_;

@@ -286,6 +286,20 @@ void parse_object(Section s, Scenario& sc) {
     sc.object_position = as_vec3(s.get("position"), "object.position");
   }
   if (s.has("rpy")) sc.object_rpy = as_vec3(s.get("rpy"), "object.rpy");
+  if (s.has("stands")) {
+    const YAML::Node n = s.get("stands");
+    if (!n.IsSequence()) fail(n, "key 'object.stands': expected a list of {size, position}");
+    for (const auto& e : n) {
+      Section st(e, "object.stands[]");
+      Stand sd;
+      if (!st.has("size") || !st.has("position")) fail(e, "key 'object.stands[]': needs size and position");
+      sd.size = as_vec3(st.get("size"), "object.stands[].size");
+      sd.position = as_vec3(st.get("position"), "object.stands[].position");
+      if (!(sd.size.minCoeff() > 0)) fail(e, "key 'object.stands[].size': must be > 0");
+      st.finish();
+      sc.stands.push_back(sd);
+    }
+  }
   if (s.has("grasp")) {
     Section g(s.get("grasp"), "object.grasp");
     const std::string type = g.string("type", "hands");

@@ -59,6 +59,14 @@ struct PartnerScript {
   double release_delay = 0.3;  ///< [s] lets go this long after the robot's release started
 };
 
+/// A static stand the object rests on before and after the carry (a trestle, a bench). It
+/// touches the carried object only: the robot and the partner walk through it (it stands for a
+/// support placed out of their way).
+struct Stand {
+  Eigen::Vector3d size = Eigen::Vector3d(0.4, 0.4, 0.7);  ///< [m] box
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();     ///< [m] world, box centre
+};
+
 /// A horizontal (or any) force on the pelvis for a while: a push.
 struct Push {
   double t = 0, duration = 0.1;            ///< [s]
@@ -104,6 +112,7 @@ struct Scenario {
   /// object.grasp.by: gripper: the firmware's gripper command makes and breaks the grasp at run
   /// time (a hand closes when within grasp_capture of its handle); time: at grasp_time (plant tests).
   bool grasp_by_gripper = false;
+  std::vector<Stand> stands;
   bool object_pose_given = false;
   Eigen::Vector3d object_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d object_rpy = Eigen::Vector3d::Zero();
