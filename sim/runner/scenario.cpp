@@ -193,6 +193,86 @@ void parse_modes(const YAML::Node& n, Scenario& sc) {
   }
 }
 
+// controller.carry: {case, role, variant, lead_velocity: [vx, vy, yaw_rate], carry_distance,
+// half_extents, commands: [{t, request: start|place|reset|leader|follower}], fsm: {...}}
+void parse_carry(Section c, Scenario& sc) {
+  using namespace cocarry::fsm;
+  sc.carry = true;
+  app::CarrySettings& cs = sc.carry_settings;
+  cs.enabled = true;
+  const std::string name = c.string("case", "");
+  bool found = false;
+  for (int i = 0; i < kCaseCount; ++i)
+    if (name == kCarryCases[i].name) {
+      cs.task = default_task(static_cast<CaseId>(i));
+      found = true;
+    }
+  if (!found)
+    fail(c.has("case") ? c.get("case") : c.node(),
+         "key 'controller.carry.case': expected table, pipe_shoulder, stretcher, bucket, pipe_side or pipe_front, got '" + name + "'");
+  if (c.has("role")) {
+    const std::string r = c.string("role", "");
+    if (r == "leader") cs.task.role = Role::kLeader;
+    else if (r == "follower") cs.task.role = Role::kFollower;
+    else fail(c.get("role"), "key 'controller.carry.role': expected leader or follower");
+  }
+  if (c.has("variant")) {
+    const std::string v = c.string("variant", "");
+    if (v == "two_handed") cs.task.variant = HandVariant::kTwoHanded;
+    else if (v == "one_handed") cs.task.variant = HandVariant::kOneHanded;
+    else fail(c.get("variant"), "key 'controller.carry.variant': expected two_handed or one_handed");
+  }
+  if (c.has("half_extents")) {
+    cs.task.half_extents = c.vec3("half_extents", Range::positive(kMaxSize));
+    sc.carry_half_extents_given = true;
+  }
+  if (c.has("lead_velocity")) {
+    const Eigen::Vector3d v = c.vec3("lead_velocity", Range::magnitude(0.3));
+    cs.lead_vx = v.x();
+    cs.lead_vy = v.y();
+    cs.lead_yaw_rate = v.z();
+  }
+  cs.carry_distance = c.number("carry_distance", cs.carry_distance, Range::non_negative(kMaxDistance));
+  cs.hand_orientation = c.string("hand_targets", "pose") == "pose";
+  if (c.has("hand_targets") && c.string("hand_targets", "") != "pose" && c.string("hand_targets", "") != "position")
+    fail(c.get("hand_targets"), "key 'controller.carry.hand_targets': expected pose or position");
+  if (c.has("fsm")) {
+    Section f(c.get("fsm"), "controller.carry.fsm");
+    FsmSettings& fs = cs.fsm;
+    fs.approach_gain = f.number("approach_gain", fs.approach_gain, Range::positive(10));
+    fs.approach_max_speed = f.number("approach_max_speed", fs.approach_max_speed, Range::positive(0.3));
+    fs.stance_position_tolerance = f.number("stance_position_tolerance", fs.stance_position_tolerance, Range::positive(1));
+    fs.quasi_static_com_speed = f.number("quasi_static_com_speed", fs.quasi_static_com_speed, Range::positive(1));
+    fs.force_max = f.number("force_max", fs.force_max, Range::positive(kMaxForce));
+    f.finish();
+  }
+  if (c.has("commands")) {
+    const YAML::Node n = c.get("commands");
+    if (!n.IsSequence()) fail(n, "key 'controller.carry.commands': expected a list of {t, request}");
+    double last = -1e300;
+    for (const auto& e : n) {
+      Section m(e, "controller.carry.commands[]");
+      CarryEvent ev;
+      ev.t = m.number("t", 0, Range::non_negative(kMaxTime));
+      if (ev.t < last) fail(e, "key 'controller.carry.commands[].t': times must not decrease");
+      last = ev.t;
+      const std::string r = m.string("request", "");
+      if (r == "start") ev.request = app::CarryRequest::kStart;
+      else if (r == "place") ev.request = app::CarryRequest::kPlace;
+      else if (r == "reset") ev.request = app::CarryRequest::kReset;
+      else if (r == "leader") ev.request = app::CarryRequest::kLeader;
+      else if (r == "follower") ev.request = app::CarryRequest::kFollower;
+      else fail(e, "key 'controller.carry.commands[].request': expected start, place, reset, leader or follower");
+      m.finish();
+      sc.carry_events.push_back(ev);
+    }
+  }
+  const Status st = cs.validate();
+  if (!ok(st)) fail(c.node(), std::string("controller.carry: the firmware refuses this carry (") + to_string(st) +
+                                  "; body-grasp cases need body frames the firmware robot's model does not have)");
+  c.finish();
+}
+
 // pushes: [{t, duration, force: [fx, fy, fz]}, ...] on the pelvis, world axes.
 void parse_pushes(const YAML::Node& n, Scenario& sc) {
   if (!n.IsSequence()) fail(n, "key 'pushes': expected a list of {t, duration, force}");
@@ -244,6 +324,7 @@ void parse_object(Section s, Scenario& sc) {
   sc.object.mass = s.number("mass", sc.object.mass, Range::positive(kMaxMass));
   if (s.has("size")) sc.object.size = s.vec3("size", Range::positive(kMaxSize));
   sc.object.friction = s.number("friction", sc.object.friction, Range::positive(10));
+  if (kind == ObjectKind::kTable) sc.object.table_height = s.number("height", sc.object.table_height, Range::positive(kMaxSize));
   sc.object.square_section = s.choice("section", "round", {"round", "square"}) == "square";
   if (s.has("handles")) {
     Section h(s.get("handles"), "object.handles");
@@ -259,6 +340,19 @@ void parse_object(Section s, Scenario& sc) {
     sc.object_position = s.vec3("position", Range::magnitude(kMaxDistance));
   }
   if (s.has("rpy")) sc.object_rpy = s.vec3("rpy", Range::magnitude(kMaxAngle));
+  if (s.has("stands")) {
+    const YAML::Node n = s.get("stands");
+    if (!n.IsSequence()) fail(n, "key 'object.stands': expected a list of {size, position}");
+    for (const auto& e : n) {
+      Section st(e, "object.stands[]");
+      Stand sd;
+      if (!st.has("size") || !st.has("position")) fail(e, "key 'object.stands[]': needs size and position");
+      sd.size = st.vec3("size", Range::positive(kMaxSize));
+      sd.position = st.vec3("position", Range::magnitude(kMaxDistance));
+      st.finish();
+      sc.stands.push_back(sd);
+    }
+  }
   if (s.has("grasp")) {
     Section g(s.get("grasp"), "object.grasp");
     const std::string type = g.choice("type", "hands", {"hands", "body", "none"});
@@ -277,6 +371,7 @@ void parse_object(Section s, Scenario& sc) {
       }
     }
     sc.grasp_time = g.number("time", 0.0, Range::non_negative(kMaxTime));
+    sc.grasp_by_gripper = g.choice("by", "time", {"time", "gripper"}) == "gripper";
     sc.grasp_capture = g.number("capture_distance", sc.grasp_capture, Range::positive(1));
     sc.point_second_hand = g.choice("second_hand", "point", {"point", "weld"}) == "point";
     sc.point_first_hand = g.choice("first_hand", "weld", {"weld", "point"}) == "point";
@@ -308,6 +403,17 @@ void parse_human(Section s, Scenario& sc) {
   h.accel = s.number("accel", h.accel, Range::positive(100));
   h.start = s.number("start", h.start, Range::non_negative(kMaxTime));
   h.follower_damping = s.number("follower_damping", h.follower_damping, Range::positive(kMaxGain));
+  if (s.has("cooperate")) {
+    Section c(s.get("cooperate"), "human.cooperate");
+    PartnerScript& p = sc.partner;
+    p.enabled = true;
+    p.grip_time = c.number("grip_time", p.grip_time, Range::magnitude(kMaxTime));
+    p.grip_delay = c.number("grip_delay", p.grip_delay, Range::non_negative(kMaxTime));
+    p.lift = c.number("lift", p.lift, Range::magnitude(kMaxSize));
+    p.lift_speed = c.number("lift_speed", p.lift_speed, Range::positive(10));
+    p.release_delay = c.number("release_delay", p.release_delay, Range::non_negative(kMaxTime));
+    c.finish();
+  }
   if (s.has("pauses")) {
     const YAML::Node p = s.get("pauses");
     if (!p.IsSequence()) fail(p, "key 'human.pauses': expected a list of [t0, t1]");
@@ -376,6 +482,10 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
     for (const char* k : {"target", "start", "ramp", "gravity_compensation"})
       if (c.has(k)) posture_only.push_back({std::string("controller.") + k, c.get(k)});
     if (c.has("modes")) parse_modes(c.get("modes"), sc);
+    if (c.has("carry")) {
+      if (c.has("modes")) fail(c.get("carry"), "'controller.carry' and 'controller.modes' exclude each other (the FSM owns the mode)");
+      parse_carry(Section(c.get("carry"), "controller.carry"), sc);
+    }
     sc.ramp_time = c.number("ramp_time", sc.ramp_time, Range::non_negative(60));
     if (c.has("tuning")) {
       Section t(c.get("tuning"), "controller.tuning");
@@ -390,6 +500,10 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
       f.offset_leak_time = t.number("offset_leak_time", f.offset_leak_time, Range::non_negative(kMaxDuration));
       f.com_stiffness = t.number("com_stiffness", f.com_stiffness, Range::non_negative(1e4));
       f.follower_damping = t.number("follower_damping", f.follower_damping, Range::positive(kMaxGain));
+      f.grasp_weight = t.number("grasp_weight", f.grasp_weight, Range::positive(1e6));
+      f.grasp_stiffness = t.number("grasp_stiffness", f.grasp_stiffness, Range::non_negative(1e4));
+      f.posture_weight = t.number("posture_weight", f.posture_weight, Range::positive(1e6));
+      f.posture_stiffness = t.number("posture_stiffness", f.posture_stiffness, Range::non_negative(1e4));
       t.finish();
     }
     if (c.has("target")) sc.target_posture = joint_map(c.get("target"), "controller.target");
