@@ -13,6 +13,7 @@
 
 #include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/runner.hpp"
+#include "tests/sim/firmware_run_checks.hpp"
 
 using namespace cocarry::sim;
 
@@ -45,13 +46,7 @@ RunSummary run_file(const std::string& file, Scenario* out = nullptr) {
 }
 
 void expect_complete_carry(const RunSummary& s, const Scenario& sc, double min_travel) {
-  EXPECT_EQ(s.controller, "firmware");
-  EXPECT_FALSE(s.fell);
-  EXPECT_FALSE(s.safe_stopped) << s.safe_stop_reason;
-  EXPECT_EQ(s.final_phase, "active");
-  EXPECT_EQ(s.allocations_after_init, 0);
-  EXPECT_EQ(s.fw.controller_fault_ticks, 0);
-  EXPECT_EQ(s.mode_rejections, 0);
+  expect_firmware_ran_clean(s);
   // Timing: the minor frame never overran and every task's 99th percentile is within its budget.
   // Single runs over a task's budget do occur on a loaded VM (thread CPU clock), for board_read
   // as much as for the carrying stage's mode task: printed, not asserted.

@@ -11,6 +11,7 @@
 #include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/run_log.hpp"
 #include "sim/runner/runner.hpp"
+#include "tests/sim/firmware_run_checks.hpp"
 
 using namespace cocarry::sim;
 
@@ -37,13 +38,7 @@ RunSummary run_file(const std::string& file, double duration) {
 }
 
 void expect_healthy(const RunSummary& s) {
-  EXPECT_EQ(s.controller, "firmware");
-  EXPECT_FALSE(s.fell);
-  EXPECT_FALSE(s.safe_stopped) << s.safe_stop_reason;
-  EXPECT_EQ(s.final_phase, "active");
-  EXPECT_EQ(s.allocations_after_init, 0);
-  EXPECT_EQ(s.fw.controller_fault_ticks, 0);
-  EXPECT_EQ(s.mode_rejections, 0);
+  expect_firmware_ran_clean(s);
   // The bus itself is clean (no CRC, length, sequence or refused-command errors). Out-of-range
   // samples are the board's validation at work: in Bullet the unloaded swing foot's ankle roll
   // servo rings above 2 x its rated speed, and the board flags those samples (reported).
