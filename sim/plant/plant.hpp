@@ -44,12 +44,12 @@ struct NoiseSettings {
 struct PlantSettings {
   double dt = 0.001;                  ///< plant step [s]
   double gravity = 9.81;              ///< [m/s^2] along -z
-  int solver_iterations = 10;          ///< with warm starting: creep ~0.1 mm over 10 s (docs/notes/sim.md)
+  int solver_iterations = 10;          ///< with warm starting: creep ~0.1 mm over 10 s (docs/sim.md "Benchmark")
   double residual_threshold = 0;      ///< solver early exit (m_leastSquaresResidualThreshold); 0 = off
   double contact_erp = 0.2;           ///< contact error reduction (FACTS.md: 0.1-0.2)
   /// Warm-start multibody contact rows from the previous step (SOLVER_USE_ARTICULATED_WARMSTARTING,
   /// factor 0.85; off in Bullet by default for multibodies): same cost, foot creep at 20 iterations
-  /// 0.057 -> 0.010 mm standing, 2.1 -> 0.03 mm bending (docs/notes/sim.md).
+  /// 0.057 -> 0.010 mm standing, 2.1 -> 0.03 mm bending (docs/sim.md "Benchmark").
   bool articulated_warmstart = true;
   int plane_multipoint_iterations = 3;  ///< setPlaneConvexMultipointIterations (all foot corners at once)
   double ground_friction = 1.0;

@@ -37,7 +37,7 @@ if(TARGET cocarry-model)
     COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots" COCARRY_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 endif()
 
-# Timing (reported in docs/notes/model.md, never asserted) and callgrind instruction counts.
+# Timing (reported in docs/model.md "Performance", never asserted) and callgrind instruction counts.
 cocarry_add_benchmark(bench_model SOURCES bench_model.cpp DEPS cocarry_model)
 
 # The general joint path (prismatic, continuous, oblique axes, rotated origins) on a run-time model.
