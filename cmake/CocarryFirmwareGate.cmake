@@ -2,12 +2,12 @@
 # `nm --undefined-only` over every static firmware library (COCARRY_BAREMETAL_LIBS, filled by
 # cocarry_firmware_library) and fails when any object references the allocator, operator
 # new/delete or the exception runtime. It catches e.g. Eigen's GEMM path for a fixed-size
-# product (FACTS.md), std::vector, a throwing std:: helper. The bare-metal build enforces the
+# product (e.g. 6x34 * 34x6 without .noalias()/.lazyProduct(), docs/build.md), std::vector, a throwing std:: helper. The bare-metal build enforces the
 # same at link time (toolchain/baremetal).
 
 # cocarry_firmware_rule_libs(<out-var>): the static libraries registered in
-# COCARRY_BAREMETAL_LIBS that the firmware rules bind (COMMON.md: fw/ except fw/comm, solvers/,
-# boards/hal, boards/hrp4). Host-side libraries built with cocarry_firmware_library for its
+# COCARRY_BAREMETAL_LIBS that the firmware rules bind (fw/ except fw/comm, solvers/, boards/hal,
+# boards/hrp4; docs/build.md). Host-side libraries built with cocarry_firmware_library for its
 # flags (boards/sil, fw/comm) are left out.
 function(cocarry_firmware_rule_libs out)
   get_property(libs GLOBAL PROPERTY COCARRY_BAREMETAL_LIBS)

@@ -3,7 +3,7 @@
 option(COCARRY_NATIVE "Tune host builds for this CPU (-march=native), as the benchmarks' references were" OFF)
 option(COCARRY_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer on every target (host-debug)" OFF)
 
-# Compiler discipline of fw/, solvers/, boards/ (CONVENTIONS.md).
+# Compiler discipline of fw/, solvers/, boards/ (docs/build.md).
 set(COCARRY_FIRMWARE_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wdouble-promotion -Werror)
 set(COCARRY_FIRMWARE_CXX_FLAGS -fno-exceptions -fno-rtti)
 

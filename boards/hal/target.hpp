@@ -1,6 +1,6 @@
 #pragma once
 // The per-target configuration: what the firmware must know about one robot + board pair, in one
-// constexpr value (PX4's per-board config, CONVENTIONS.md "sizes live in one header per target").
+// constexpr value (PX4's per-board config: the sizes of one target live in one header, checked where they meet).
 //
 //   joint counts       model joints the firmware commands (model order) and joints on the bus
 //   sensor ranges      rated per-axis range of each F/T sensor (by ForceSensor slot) and of the IMU

@@ -5,7 +5,8 @@
 // torque-constant values are plausible engineering values (JVRC-1 is a virtual robot); left-side
 // joints are given direction -1 and an offset so the SIL exercises the same sign/offset paths
 // as a real robot (the plant never sees counts: the conversion is undone on the plant side).
-// Model order = URDF order without the fingers (COMMON.md); bus order = URDF order.
+// Model order = URDF order without the fingers (docs/model.md "Configuration convention");
+// bus order = URDF order.
 #include <cstdint>
 
 #include "boards/hal/targets/jvrc1_sil.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Carried objects (SCENARIOS.md): box, stretcher, bucket, pipe, table. Each is a free rigid body
+// Carried objects (docs/sim.md "Carried objects, grasps"): box, stretcher, bucket, pipe, table. Each is a free rigid body
 // (a zero-link btMultiBody, so grasp welds are multibody-multibody constraints) with named handle
 // frames for the robot's hands and the human partner. Object frame = centre of mass.
 #include <map>
@@ -22,14 +22,14 @@ struct ObjectSpec {
   Eigen::Vector3d size{0.4, 0.3, 0.3};      ///< [m] box/stretcher/table top: x y z; bucket: diameter, -, height; pipe: length, diameter, -
   double table_height = 0.75;               ///< [m] table only: floor to top
   double friction = 0.8;
-  /// Pipe only: square section (a beam / long box, SCENARIOS.md pipe-shoulder) instead of round;
+  /// Pipe only: square section (a beam / long box for the pipe-on-the-shoulder case) instead of round;
   /// a beam lies still on a flat shoulder where a cylinder would roll off.
   bool square_section = false;
   /// Handle frames in the object frame: "robot_right", "robot_left", "human" (others allowed).
   std::map<std::string, Eigen::Isometry3d> handles;
 };
 
-/// SCENARIOS.md defaults for each kind (mass, dimensions, handles).
+/// Default spec of each kind (mass, dimensions, handles; table in docs/sim.md).
 ObjectSpec default_object(ObjectKind kind);
 
 class CarriedObject {

@@ -1,4 +1,4 @@
-// Object kinds and their default specs (SCENARIOS.md): no Bullet code, so the scenario loader
+// Object kinds and their default specs (docs/sim.md "Carried objects, grasps"): no Bullet code, so the scenario loader
 // and its fuzzer (tests/fuzz) link this file without the plant.
 #include "sim/objects/carried_object.hpp"
 

@@ -1,8 +1,8 @@
 #pragma once
 // Builds a Bullet btMultiBody (Featherstone, floating or fixed base) from a RobotDescription:
 // one link per kept revolute joint, link frames at the body's centre of mass on its principal
-// axes, joint limits as btMultiBodyJointLimitConstraint, a collider on every link (FACTS.md:
-// multibody constraints are only solved between links that have colliders). Reusable without
+// axes, joint limits as btMultiBodyJointLimitConstraint, a collider on every link (Bullet
+// 3.24 silently leaves a multibody constraint unsolved unless both links have colliders). Reusable without
 // collision geometry (dummy colliders that touch nothing) for dynamics-only oracles.
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -41,7 +41,7 @@ struct BuildOptions {
   bool collision_geometry = true;     ///< false: only dummy colliders (no contacts at all)
   bool hull_shapes = false;           ///< convex hulls (true) or hull bounding boxes (false, faster)
   std::string convex_dir;             ///< folder of "<mesh>-ch.txt" point clouds; "" = none
-  double margin = 0.001;              ///< collision margin [m] (FACTS.md: 0.04 makes feet slide)
+  double margin = 0.001;              ///< collision margin [m] (Bullet's default 0.04 makes the feet bounce and slide)
   double friction = 1.0;
   std::vector<FootBox> feet;
   std::vector<std::string> body_contact_links;  ///< links also in kGroupBodyContact (name substrings)

@@ -46,7 +46,7 @@ struct PlantSettings {
   double gravity = 9.81;              ///< [m/s^2] along -z
   int solver_iterations = 10;          ///< with warm starting: creep ~0.1 mm over 10 s (docs/sim.md "Benchmark")
   double residual_threshold = 0;      ///< solver early exit (m_leastSquaresResidualThreshold); 0 = off
-  double contact_erp = 0.2;           ///< contact error reduction (FACTS.md: 0.1-0.2)
+  double contact_erp = 0.2;           ///< contact error reduction (0.1-0.2 works for humanoids at 1 ms)
   /// Warm-start multibody contact rows from the previous step (SOLVER_USE_ARTICULATED_WARMSTARTING,
   /// factor 0.85; off in Bullet by default for multibodies): same cost, foot creep at 20 iterations
   /// 0.057 -> 0.010 mm standing, 2.1 -> 0.03 mm bending (docs/sim.md "Benchmark").

@@ -11,7 +11,7 @@ namespace cocarry::sim {
 
 struct ServoGains {
   double kp = 0;          ///< [N m/rad]
-  double kd = 0;          ///< [N m s/rad]; keep dt*kd/inertia < ~1 (FACTS.md)
+  double kd = 0;          ///< [N m s/rad]; keep dt*kd/inertia < ~1 (a larger ratio diverges at 1 ms)
   double torque_limit = 0;  ///< [N m]
 };
 

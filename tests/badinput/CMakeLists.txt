@@ -1,4 +1,4 @@
-# Malformed-input suite (issue #15, docs/build.md "Bad input"): every host tool, run once per
+# Malformed-input suite (docs/build.md "Bad input"): every host tool, run once per
 # case of tests/badinput/<tool>.cases, must exit with its documented status and a message, print
 # nothing on stdout, and neither crash nor hang. One CTest per tool, one GoogleTest case per input.
 if(NOT COCARRY_BUILD_TESTS OR NOT COCARRY_IS_HOST)

@@ -1,4 +1,4 @@
-// Malformed-input suite (issue #15): runs a host tool once per case of a case file and checks
+// Malformed-input suite (docs/build.md "Bad input"): runs a host tool once per case of a case file and checks
 // that it exits with the documented status, says why on stderr, writes nothing on stdout, and
 // neither crashes (signal) nor hangs (killed after kTimeoutS).
 //

@@ -167,7 +167,7 @@ TEST(TargetConfig, ModelChecksRejectWrongTables) {
 }
 
 TEST(ControlPeriod, EveryPeriodIsTheOneControlPeriod) {
-  // Spec Sect. 5 / DESIGN.md: 5 ms whole-body tick, 100 ms WPG sample.
+  // The spec, Sect. 5: 5 ms whole-body tick, 100 ms WPG sample (docs/core.md "Time").
   EXPECT_EQ(hal::kFramePeriod, core::kControlPeriod);
   EXPECT_EQ(hal::count_ns(hal::kFramePeriod), 5'000'000);
   EXPECT_EQ(wpg::kTickUs, 5000);

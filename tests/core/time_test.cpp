@@ -55,7 +55,7 @@ TEST(TickCounter, MinorAndMajorFrames) {
 }
 
 TEST(ControlPeriod, IsTheSpecsFiveMillisecondTickInTwentyPerMajorFrame) {
-  // DESIGN.md / spec Sect. 5: 5 ms whole-body tick, 100 ms WPG sample = 20 ticks.
+  // The spec, Sect. 5 (docs/core.md "Time"): 5 ms whole-body tick, 100 ms WPG sample = 20 ticks.
   static_assert(cocarry::core::kControlPeriod == Nanoseconds(5'000'000), "5 ms");
   static_assert(cocarry::core::kMinorPerMajor == 20u, "20 minor frames per major frame");
   static_assert(cocarry::core::kMajorPeriod == Nanoseconds(100'000'000), "100 ms");

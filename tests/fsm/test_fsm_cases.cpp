@@ -1,7 +1,7 @@
-// The six-case table against the spec's descriptions (Sect. 2.1.3, Sect. 5, SCENARIOS.md), the
-// taxonomy labels against the case's own geometry (classified here from the stances, with the
-// spec's definitions of near / far and front / side / back), and the world targets against
-// poses worked out by hand.
+// The six-case table against the spec's descriptions (Sect. 2.1.3, Sect. 5) and the suggested
+// objects (`typical_half_extents`), the taxonomy labels against the case's own geometry
+// (classified here from the stances, with the spec's definitions of near / far and front / side /
+// back), and the world targets against poses worked out by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>

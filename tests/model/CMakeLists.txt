@@ -13,7 +13,8 @@ if(TARGET cocarry_urdf)
     COCARRY_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots")
 endif()
 
-# Independent oracle: Bullet's btMultiBody in double precision (FACTS.md).
+# Independent oracle: Bullet's btMultiBody in double precision (pkg-config bullet-float64;
+# CMake's find_package(Bullet) gives single precision).
 if(TARGET cocarry_urdf)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(BULLET64 IMPORTED_TARGET bullet-float64)

@@ -1,5 +1,5 @@
 // Google Benchmark of the firmware robot's algorithms (JVRC-1: 32 joints + floating base,
-// nv = 38, compile-time sizes, double). Reference (issue #3): Pinocchio 3.7 on the same reduced
+// nv = 38, compile-time sizes, double). Reference (docs/model.md "Performance"): Pinocchio 3.7 on the same reduced
 // model. Also a deterministic mode for instruction counts under callgrind:
 //   bench_model count <kernel> <calls>      (see count_instructions.sh)
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Real-time factor of the SIL plant (issue #7): JVRC-1 standing, bending, and holding a box with
+// Real-time factor of the SIL plant (docs/sim.md "Benchmark"): JVRC-1 standing, bending, and holding a box with
 // the partner, for several solver settings, each over a 10 s scenario run through the lockstep
 // runner (SIL board codecs included, they cost < 1 % of a step). Accuracy counters per setting:
 // foot creep over the run [mm], ankle F/T sum error vs the weight carried [%], and for carrying
@@ -58,7 +58,7 @@ void run_case(benchmark::State& state, const char* yaml) {
 void settings(benchmark::internal::Benchmark* b) {
   // {solver iterations, early-exit threshold 10^-k (0 = off), all limits always in the solver,
   //  gravity-compensating posture hold, articulated warm starting}
-  b->Args({50, 0, 1, 0, 0});  // the straightforward setup of the issue's reference
+  b->Args({50, 0, 1, 0, 0});  // the straightforward reference setup (50 cold iterations)
   for (int it : {10, 20, 30, 50}) b->Args({it, 0, 0, 0, 0});
   for (int it : {10, 15, 20}) b->Args({it, 0, 0, 0, 1});
   b->Args({20, 0, 0, 1, 0});

@@ -1,5 +1,6 @@
-// Static validation of the F/T emulation against the applied wrench (FACTS.md: Bullet's joint
-// reaction feedback has been wrong upstream, so every reading is checked against statics).
+// Static validation of the F/T emulation against the applied wrench (Bullet's joint
+// reaction feedback has been reported wrong, by a factor 2, upstream, so every reading is checked
+// against statics).
 #include <gtest/gtest.h>
 
 #include "sim/runner/runner.hpp"

@@ -1,5 +1,5 @@
 // Test helper: a Runner for a shipped scenario (sim/scenarios/), optionally with a perturbed
-// object mass (the perturbed versions of SCENARIOS.md). Failures are reported as test failures.
+// object mass (each statics check also runs with a heavier object, so it cannot hold by a tuned constant). Failures are reported as test failures.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -37,7 +37,7 @@ TEST(SimScenario, ReadsValues) {
   EXPECT_EQ(s.human.behaviour, HumanBehaviour::kLeader);
   ASSERT_EQ(s.human.pauses.size(), 1u);
   EXPECT_EQ(s.human.pauses[0].t1, 15.0);
-  EXPECT_DOUBLE_EQ(s.object.size.x(), 2.0);  // SCENARIOS.md default kept
+  EXPECT_DOUBLE_EQ(s.object.size.x(), 2.0);  // the stretcher's default length kept (docs/sim.md)
 }
 
 namespace {

@@ -1,4 +1,4 @@
-// Validation (issue #7): JVRC-1 stands 10 s under the posture-holding PD driven through the SIL
+// Validation (docs/sim.md "Validation"): JVRC-1 stands 10 s under the posture-holding PD driven through the SIL
 // board: no fall, feet drift < 1 mm, ankle F/T sum = robot weight within 1 %, IMU reads gravity.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,5 @@
-// Timing of the dense QP solver on the issue's problem family (issue #4, "Speed targets").
+// Timing of the dense QP solver on the random problem families of qp_generator.hpp
+// (targets and figures: docs/solvers.md "Measured").
 // Every figure is the minimum of 5 solves of the same problem (warm cache), statistics over
 // 1000 problems, reported as counters: median / p99 / max [us] and iterations.
 // Run pinned: taskset -c 1 ./qp_benchmark

@@ -1,5 +1,5 @@
 // The solver instantiated with fw/core's Q32.32 fixed-point scalar (Fixed64) on well-scaled
-// MPC-sized problems of the family, against the double solve and the known optimum.
+// MPC-sized problems of the qp_generator.hpp family, against the double solve and the known optimum.
 // The fixed-point scalar has no infinity and no NaN: this proves the algorithm needs neither
 // (absent sides are flags) and that its guarded divisions and square roots hold.
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 #pragma once
-// The issue's random QP family (issue #4, "Generator"), written once for tests and benchmarks.
+// The random QP families of the solver's tests and benchmark (MPC-like and WBC-like sizes,
+// docs/solvers.md "Tests and benchmark"), written once. Changing the recipe changes every figure.
 // Draw order: M0 (column by column), Aeq (row by row), C (row by row), unit-norm rows, x*,
 // shuffle of the rows, lambda of the active rows in shuffled order, nu, slacks of the inactive
 // rows in index order. H = M0 M0'/n + 1e-3 I, g = -(H x* + C' lambda + Aeq' nu), b = Aeq x*,

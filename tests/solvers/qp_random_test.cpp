@@ -1,4 +1,4 @@
-// KKT conditions and the known optimum on thousands of problems of the family
+// KKT conditions and the known optimum on thousands of problems of the qp_generator.hpp families
 // (tests/solvers/qp_generator.hpp), in double (1e-9) and float (1e-4). Residuals come from the
 // independent checker (kkt_checker.hpp), never from the solver.
 #include <gtest/gtest.h>

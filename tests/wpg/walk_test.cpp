@@ -1,4 +1,4 @@
-// Validation of the WPGs on whole walks (issue #5): each test checks physics or the spec's numbers.
+// Validation of the WPGs on whole walks (docs/wpg.md "Tests and benchmark"): each test checks physics or the spec's numbers.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
