@@ -50,7 +50,8 @@ TEST(ModelCli, DynamicsMatchesTheCompiledRobotAndStatics) {
   using namespace cocarry::model;
   using M = Model<double, jvrc1::kNbodies, jvrc1::kNframes>;
   M::ConfigVector q = M::ConfigVector::Zero();
-  q << 0.1, -0.2, 0.8, 0.0, 0.0, 0.0, 1.0;  // joints zero, then bend the knees and an elbow
+  q.head<7>() << 0.1, -0.2, 0.8, 0.0, 0.0, 0.0, 1.0;  // base pose (xyz, quaternion xyzw); joints zero,
+  // then bend the knees and an elbow
   q[7 + jvrc1::joints::kR_KNEE] = 0.6;
   q[7 + jvrc1::joints::kL_KNEE] = 0.4;
   q[7 + jvrc1::joints::kR_ELBOW_P] = -0.9;

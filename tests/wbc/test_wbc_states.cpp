@@ -99,7 +99,7 @@ TEST(WbcHold, HandsKeepZeroRelativeAccelerationWhileWalkingInDoubleSupport) {
     rig.ref.com_vel.x() = 0.1;
     const auto& out = rig.wbc->update(rig.ref);
     ASSERT_EQ(out.status, WbcStatus::kOk);
-    const auto a = frame_acc(rig.model, prev, out, kRightHand) - frame_acc(rig.model, prev, out, kLeftHand);
+    const Eigen::Matrix<double, 6, 1> a = frame_acc(rig.model, prev, out, kRightHand) - frame_acc(rig.model, prev, out, kLeftHand);
     EXPECT_LT(a.cwiseAbs().maxCoeff(), 1e-9);
   }
 }
