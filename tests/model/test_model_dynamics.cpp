@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "cocarry/model/hrp4c_model.hpp"
 #include "cocarry/model/jvrc1_model.hpp"
@@ -319,7 +320,29 @@ TEST(ModelTables, ConstexprLookupByName) {
   static_assert(find_joint(jvrc1::kTables, "R_HIP_P") == 0);
   static_assert(find_joint(jvrc1::kTables, "L_WRIST_Y") == 31);
   static_assert(jvrc1::kNq == 39 && jvrc1::kNv == 38 && jvrc1::kNjoints == 32);
-  SUCCEED();
+  // The same lookups at run time (names from a runtime buffer, so nothing is folded): every frame
+  // and joint of the tables is found at its own index, and a name that differs in its last
+  // character or has one more is not found there.
+  const RobotTables& t = jvrc1::kTables;
+  for (int f = 0; f < t.nframes; ++f) {
+    const std::string name = t.frames[f].name;
+    const int found = find_frame(t, name.c_str());
+    ASSERT_GE(found, 0) << name;
+    EXPECT_EQ(std::string(t.frames[found].name), name);  // first entry of that name
+    EXPECT_LE(found, f);
+  }
+  for (int j = 0; j < jvrc1::kNjoints; ++j) {
+    const std::string name = t.bodies[j + 1].joint;
+    EXPECT_EQ(find_joint(t, name.c_str()), j) << name;
+    std::string other = name;
+    other.back() = other.back() == 'X' ? 'Y' : 'X';
+    EXPECT_NE(find_joint(t, other.c_str()), j) << other;
+    EXPECT_EQ(find_joint(t, (name + "_").c_str()), -1) << name << "_";
+  }
+  EXPECT_EQ(find_frame(t, std::string("RightFoo").c_str()), -1);
+  EXPECT_EQ(find_frame(t, std::string("RightFoott").c_str()), -1);
+  EXPECT_EQ(find_frame(t, std::string("").c_str()), -1);
+  EXPECT_EQ(std::string(t.frames[find_frame(t, std::string("RightFoot").c_str())].name), "RightFoot");
 }
 
 }  // namespace

@@ -1,12 +1,17 @@
 // The partner LEADS the stretcher (Fig. 12 profile, sim/scenarios/stretcher_leader.yaml) while the
-// robot only holds its posture: the partner's spring stretches, the force it logs follows the
-// spring-damper law and rises, and the tip-over guard ends the run with status "dragged" before
+// robot only holds its posture: the partner's spring stretches and its pull rises, the force the
+// partner reports is the force that acts on the stretcher (Newton's second law on the stretcher,
+// with the robot's share measured by the wrist F/T, every 1 ms plant step), and the tip-over guard ends the run with status "dragged" before
 // the robot falls (the same run without the guard does fall). The leader's velocity profile with
 // the 13-15 s pause is checked against a rigid stand-in in test_sim_human.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "sim/runner/runner.hpp"
 
@@ -26,6 +31,33 @@ TEST(SimLeader, PartnerForceRisesWithTheSpringAndTheGuardStopsBeforeTheRobotIsDr
   std::string err;
   auto r = Runner::create(sc, err);
   ASSERT_TRUE(r) << err;
+  // Newton on the stretcher, one plant step at a time: m (v_k+1 - v_k) = (f_partner + f_hands + m g) dt.
+  // Before each Bullet step (this hook runs after the runner's, which set this step's partner
+  // force) the plant holds the result of the previous step: the object's velocity, and the wrist
+  // F/T = the wrench the object (grasp constraints, contacts) exerted on each hand in that step, so
+  // the hands exert minus that on the object. The partner's force of the previous step was kept.
+  Plant& plant = r->plant();
+  const CarriedObject* obj = r->object();
+  const HumanPartner* human = r->human();
+  ASSERT_TRUE(obj && human);
+  const double m = obj->spec().mass, dt = plant.settings().dt, g = plant.settings().gravity;
+  Eigen::Vector3d v_prev = Eigen::Vector3d::Zero(), f_partner_prev = Eigen::Vector3d::Zero();
+  bool have_prev = false;
+  double worst_newton = 0, peak_partner = 0;
+  long newton_steps = 0;
+  plant.add_pre_step([&](Plant& pl) {
+    const Eigen::Vector3d v = obj->velocity();
+    if (have_prev && pl.time() > sc.human.start + 0.1) {
+      const Eigen::Vector3d f_hands = -(pl.ft_world(kFtRightHand).f + pl.ft_world(kFtLeftHand).f);
+      const Eigen::Vector3d net = f_partner_prev + f_hands + Eigen::Vector3d(0, 0, -m * g);
+      worst_newton = std::max(worst_newton, (m * (v - v_prev) / dt - net).cwiseAbs().maxCoeff());
+      peak_partner = std::max(peak_partner, f_partner_prev.norm());
+      ++newton_steps;
+    }
+    v_prev = v;
+    f_partner_prev = human->last_wrench().f;
+    have_prev = true;
+  });
   RunLog log;
   const RunSummary s = r->run(RunOptions{}, &log);
   std::printf("guarded: stopped %d at %.3f s: %s\n", s.stopped, s.stop_time, s.stop_reason.c_str());
@@ -35,22 +67,19 @@ TEST(SimLeader, PartnerForceRisesWithTheSpringAndTheGuardStopsBeforeTheRobotIsDr
   EXPECT_GT(s.stop_time, sc.human.start);
   EXPECT_LT(s.cop_edge_margin_min, sc.guard_cop_margin);
 
-  const int t = log.column("t"), fx = log.column("human_fx"), hx = log.column("hand_x"), ox = log.column("obj_x"),
-            ovx = log.column("obj_vx"), sp = log.column("human_speed");
-  ASSERT_GE(std::min({t, fx, hx, ox, ovx, sp}), 0);
+  std::printf("Newton on the stretcher over %ld steps: max |m dv/dt - sum f| = %.3g N (peak partner force %.1f N)\n",
+              newton_steps, worst_newton, peak_partner);
+  EXPECT_GT(newton_steps, 500);  // 1 ms steps from 0.1 s after the partner starts to the guard's stop
+  EXPECT_GT(peak_partner, 20.0);
+  // Bullet integrates v+ = v + (f_applied / m + constraint impulses / m) dt exactly, so the balance
+  // holds to rounding (measured 7e-14 N); a partner force that is not the one applied, or a wrist
+  // reading that misses a grasp or contact force, breaks it by newtons.
+  EXPECT_LT(worst_newton, 1e-6) << "N off Newton's law on the stretcher";
+
+  const int t = log.column("t"), fx = log.column("human_fx");
+  ASSERT_GE(std::min(t, fx), 0);
   const auto& rows = log.rows();
   ASSERT_GT(rows.size(), 100u);
-  // Spring-damper law along the heading (the stretcher stays level and straight: handle = centre + 1 m in x):
-  // f = k (x_hand - x_handle) + d (v_hand - v_handle), checked on every row after walking starts.
-  double worst = 0;
-  for (const auto& row : rows) {
-    if (row[static_cast<std::size_t>(t)] < sc.human.start + 0.1) continue;
-    const double stretch = row[static_cast<std::size_t>(hx)] - (row[static_cast<std::size_t>(ox)] + 1.0);
-    const double rate = row[static_cast<std::size_t>(sp)] - row[static_cast<std::size_t>(ovx)];
-    const double f = sc.human.k_lin * stretch + sc.human.d_lin * rate;
-    worst = std::max(worst, std::abs(row[static_cast<std::size_t>(fx)] - f));
-  }
-  EXPECT_LT(worst, 1.0) << "N off the spring-damper law";
   // The pull rises as the spring stretches: sampled every 0.1 s over the last 0.6 s before the stop.
   const std::size_t n = rows.size();
   for (std::size_t k = n - 1; k >= 20 && rows[n - 1][static_cast<std::size_t>(t)] - rows[k][static_cast<std::size_t>(t)] < 0.6; k -= 20)

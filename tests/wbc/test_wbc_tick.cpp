@@ -1,4 +1,6 @@
-// The whole-body tick (estim -> stabilizer -> QP) on the firmware robot (JVRC-1), kinematic loop:
+// The whole-body tick (estim -> stabilizer -> QP) on the firmware robot (JVRC-1), on the kinematic
+// loop of tick_rig.hpp (no plant: the ankle F/T read the QP's own contact forces, so these tests
+// check the stages' arithmetic and laws, not robustness to a physical robot):
 // bit-for-bit equal to the bare controller with the stabilizer off; measured ZMP offset -> CoM
 // target moved as the DCM/ZMP law predicts; a CoM perturbation decays as the discrete closed-loop
 // law predicts; NaN sensors and references give their defined outcomes; no allocation per tick.
@@ -160,7 +162,7 @@ void perturbation_decay(bool with_stabilizer) {
 
 }  // namespace
 
-TEST(WbcTick, ComPerturbationDecaysAsTheClosedLoopLawPredicts) {
+TEST(WbcTick, KinematicLoopComPerturbationDecaysAsTheDiscreteLawPredicts) {
   perturbation_decay(false);
   perturbation_decay(true);
 }

@@ -58,8 +58,11 @@ TEST(WbcTickFloat, FloatTicksAgreeWithDoubleTicks) {
   // Bounds: float's unit round-off is 6e-8; the QP's KKT solve amplifies it by the conditioning
   // of [H A'; A 0] (weights 1e3 .. 1e-6, mass matrix entries up to ~1e1 kg m^2), and each tick's
   // round-off is integrated twice (eq. 35) but pulled back by the task gains (K = 10 .. 400).
-  // Measured: 2.3e-6 rad, 5e-6 rad/s, 3e-7 m (double 1e-16 relative: the float error alone).
-  // Bounds at ~40x that: 1e-4 rad (0.006 deg, ~800 float ULPs at 1 rad), 1e-3 rad/s, 1e-5 m.
+  // The test prints what it measures; on the host build (x86-64, -march=native) that is 1.1e-6 rad,
+  // 6.7e-6 rad/s, 2.9e-7 m; other targets round differently (the aarch64 build under qemu gave
+  // 1.6e-6 rad). Bounds at roughly 35-150x the host figures, so that a different FMA contraction
+  // or vector width does not fail the test but a float path that loses a digit more does:
+  // 1e-4 rad (0.006 deg, ~800 float ULPs at 1 rad), 1e-3 rad/s, 1e-5 m.
   EXPECT_LT(worst_q, 1e-4);
   EXPECT_LT(worst_com, 1e-5);
   EXPECT_LT(worst_qdot, 1e-3);

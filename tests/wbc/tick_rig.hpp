@@ -1,9 +1,17 @@
 #pragma once
 // Kinematic loop around the estimation and whole-body stages for the firmware robot (JVRC-1), in
-// the application's order (estimate from last tick's model state, then stabilizer + QP): the
-// "plant" is the tick's own integrated model state, and the sensors are synthesised from it — the ankle F/T
-// read the QP's contact forces of the previous tick, the IMU reads the model base's angular
-// velocity and gravity, the wrists read nothing, the encoders read the previous command.
+// the application's order (estimate from last tick's model state, then stabilizer + QP). It is
+// NOT a physical closed loop: there is no plant. The "robot" is the tick's own integrated model
+// state, and every sensor is synthesised from the controller's own output:
+//   - the ankle F/T read the QP's contact forces of the previous tick (moved by `cop_shift` when a
+//     test injects a ZMP error), so the measured ZMP is the ZMP the QP itself realised;
+//   - the IMU reads the model base's angular velocity and gravity (no tilt error unless injected);
+//   - the encoders read the previous command;
+//   - the wrists read a wrench the test chooses (`wrist_force` applied at `wrist_contact`; zero
+//     by default), and `h_applied` is that wrench summed at the model CoM from the contact points.
+// What it can show: the plumbing of the stages, the stabilizer's laws on an ideal tracker, the
+// fault outcomes, the estimator against applied wrenches. What it cannot: robustness to a plant
+// (contacts, compliance, delays); that is the SIL's job (docs/sim.md, docs/app.md).
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -30,6 +38,13 @@ struct TickRig {
   Vec3 c0 = Vec3::Zero();
   std::uint64_t now_us = 0;
   Vec3 cop_shift = Vec3::Zero();  ///< [m] world: added to the measured centre of pressure of both feet
+  /// Wrist loads, index = grasp point (0 right, 1 left): the force the environment applies to the
+  /// hand [N, world], at the point `wrist_contact` [m, wrist sensor frame]. No moment of its own.
+  Vec3 wrist_force[2] = {Vec3::Zero(), Vec3::Zero()};
+  Vec3 wrist_contact[2] = {Vec3::Zero(), Vec3::Zero()};
+  /// [N; N m] the applied wrist loads summed at the CoM of the state the sensors were synthesised
+  /// from (world axes): force sum F_i, moment sum (p_i - c) x F_i, from the contact points p_i.
+  Eigen::Matrix<S, 6, 1> h_applied = Eigen::Matrix<S, 6, 1>::Zero();
 
   /// Defaults of robot_default_tick_settings(); `edit` may change them before configure().
   template <typename Edit>
@@ -37,6 +52,11 @@ struct TickRig {
     settings = TickSettings<S>{};
     est_settings = estim::RobotStateSettings<S>{};
     cop_shift.setZero();
+    for (int i = 0; i < 2; ++i) {
+      wrist_force[i].setZero();
+      wrist_contact[i].setZero();
+    }
+    h_applied.setZero();
     if (!ok(model::build_robot_model(model)) || !ok(robot_default_tick_settings(settings)) ||
         !ok(estim::robot_default_state_settings(est_settings)) || !ok(robot_standing_configuration(model, data, q0))) {
       return Status::kInvalidInput;
@@ -96,9 +116,23 @@ struct TickRig {
       sensors.ankle[foot].torque = Rs.transpose() * (n + (p_sole - data.opf[fs]).cross(f));
       sensors.ankle[foot].stamp_us = now_us;
     }
+    model::center_of_mass(model, data, w.q);
+    const Vec3 com = data.com;
+    h_applied.setZero();
     for (int i = 0; i < 2; ++i) {
+      // A force F (world) at the contact point p_c: the sensor reads, in its frame, R^T F and the
+      // moment about its origin R^T ((p_c - p_s) x F).
+      const int fs = est_settings.wrist_sensor_frame[i];
+      const Mat3 Rs = data.oRf[fs];
+      const Vec3 ps = data.opf[fs];
+      const Vec3 pc = ps + Rs * wrist_contact[i];
+      const Vec3 F = wrist_force[i];
       sensors.wrist[i] = estim::WrenchSample<S>{};
+      sensors.wrist[i].force = Rs.transpose() * F;
+      sensors.wrist[i].torque = Rs.transpose() * (pc - ps).cross(F);
       sensors.wrist[i].stamp_us = now_us;
+      h_applied.template head<3>() += F;
+      h_applied.template tail<3>() += (pc - com).cross(F);
     }
     const Eigen::Quaternion<S> qb(w.q(6), w.q(3), w.q(4), w.q(5));
     sensors.imu.gyro = w.v.template segment<3>(3);

@@ -42,6 +42,13 @@ Margins margins(const wt::WalkLog& log) {
   return m;
 }
 
+// The robot, as physics sees it (not read back from the generator's settings): JVRC-1's mass from
+// its URDF (62.4 kg, checked against the model in test_model_dynamics), standard gravity, and its
+// 0.20 m long soles (the rsdf sole rectangle, checked in test_model_frontend).
+constexpr double kRobotMass = 62.4;
+constexpr double kGravity = 9.81;
+constexpr double kSoleLength = 0.20;
+
 // Eq. 13 holds at the MPC samples; in between, the constant-jerk interpolation may overshoot the
 // box by a fraction of a millimetre (the margins are 10-20 mm).
 constexpr double kBetweenSamplesTolerance = 2e-4;
@@ -65,6 +72,7 @@ TEST(WpgWalk, StandardWalkKeepsZmpInsideAndTracksVelocity) {
     EXPECT_GE(mg.everywhere, -kBetweenSamplesTolerance) << w::to_string(mode);
     // Footsteps alternate and respect their bounds (eq. 15) in the preceding foot's frame.
     int steps = 0;
+    bool last_left = false;
     for (std::size_t i = 1; i < log.samples.size(); ++i) {
       const auto& a = log.samples[i - 1].ref;
       const auto& b = log.samples[i].ref;
@@ -83,7 +91,6 @@ TEST(WpgWalk, StandardWalkKeepsZmpInsideAndTracksVelocity) {
       EXPECT_LE(lx, sc.settings.step_x_max + 1e-9);
       EXPECT_GE(side * ly, sc.settings.step_y_min - 1e-9);
       EXPECT_LE(side * ly, sc.settings.step_y_max + 1e-9);
-      static bool last_left = false;
       if (steps > 1) {
         EXPECT_NE(last_left, left_moved) << "feet must alternate";
       }
@@ -99,7 +106,9 @@ TEST(WpgWalk, StandardWalkKeepsZmpInsideAndTracksVelocity) {
 
 TEST(WpgWalk, Fig6StaticCoMOffsetMatchesEq7) {
   // Standing (no steps), leader WPG with damping-only tracking, constant 150 N forward pull: at
-  // rest eq. 7 with z = foot centre gives c_x = -c^z f_x / (m g - f_z).
+  // rest eq. 7 with z = foot centre gives c_x = -c^z f_x / (m g - f_z), with the robot's mass and
+  // the height at which the generator keeps the CoM. The generator runs on its defaults, so this
+  // also fails if they do not describe the robot.
   double offset[2];
   const double fz_values[2] = {0.0, -500.0};
   for (int i = 0; i < 2; ++i) {
@@ -121,15 +130,15 @@ TEST(WpgWalk, Fig6StaticCoMOffsetMatchesEq7) {
     ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
     for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
     const auto& last = log.samples.back().ref;
-    const double m = sc.settings.mass, g = sc.settings.gravity, cz = sc.settings.com_height;
-    const double predicted = -cz * 150.0 / (m * g - fz);
+    const double cz = last.com_pos.z();
+    const double predicted = -cz * 150.0 / (kRobotMass * kGravity - fz);
     offset[i] = last.com_pos.x();
     EXPECT_NEAR(offset[i], predicted, 0.05 * std::abs(predicted)) << "f_z = " << fz;
     EXPECT_LT(std::abs(last.com_vel.x()), 1e-3);
     std::printf("f_z = %.0f N: CoM offset %.4f m (eq. 7: %.4f m)\n", fz, offset[i], predicted);
   }
-  const double m = 62.4, g = 9.81;
-  const double ratio = offset[1] / offset[0], expected = (m * g) / (m * g + 500.0);
+  const double mg = kRobotMass * kGravity;
+  const double ratio = offset[1] / offset[0], expected = mg / (mg + 500.0);
   EXPECT_NEAR(ratio, expected, 0.05 * expected);
   std::printf("ratio %.4f (eq. 7: %.4f)\n", ratio, expected);
 }
@@ -187,7 +196,8 @@ TEST(WpgWalk, LeaderWithWrenchUsesBoundedWrenchWhenZmpBinds) {
     const wt::WalkLog log = wt::run_walk(sc, generator());
     ASSERT_EQ(log.init_status, w::WpgStatus::kOk);
     for (const auto& p : log.plans) ASSERT_EQ(p.status, w::WpgStatus::kOk);
-    reach[variant] = log.samples.back().ref.com_pos.x();
+    const auto& last = log.samples.back().ref;
+    reach[variant] = last.com_pos.x();
     const Margins mg = margins(log);
     EXPECT_GE(mg.at_mpc_samples, -1e-9);
     EXPECT_GE(mg.everywhere, -kBetweenSamplesTolerance);
@@ -211,10 +221,22 @@ TEST(WpgWalk, LeaderWithWrenchUsesBoundedWrenchWhenZmpBinds) {
       for (const auto& p : log.plans) used = std::min(used, p.wrench0.x());
       EXPECT_LT(used, -0.5 * 30.0);
       std::printf("leader+wrench: strongest f_x %.2f N, |f| <= %.2f, |n| <= %.2f\n", used, fmax, nmax);
+      // Static check of eq. 7 at the end (f_z = 0): z_x = c_x - c^z / g cdd_x + (n_y + c^z f_x) / (m g)
+      // with the final reference and the wrench the last plan applies. The CoM itself stands beyond
+      // the front of the standing ZMP box (both soles' common x range minus the security margin),
+      // so without the wrench the ZMP would be outside; with it, it is on or inside the edge.
+      const Eigen::Vector4d h = log.plans.back().wrench0;
+      const double cz = last.com_pos.z();
+      const double zx = last.com_pos.x() - cz / kGravity * last.com_acc.x() + (h(3) + cz * h(0)) / (kRobotMass * kGravity);
+      const double front = std::min(last.left_foot.x, last.right_foot.x) + 0.5 * kSoleLength - sc.settings.margin_x;
+      const double back = std::max(last.left_foot.x, last.right_foot.x) - 0.5 * kSoleLength + sc.settings.margin_x;
+      std::printf("eq. 7 at the end: CoM %.4f m, ZMP %.4f m, box [%.4f, %.4f] m\n", last.com_pos.x(), zx, back, front);
+      EXPECT_GT(last.com_pos.x(), front + 0.005);
+      EXPECT_LE(zx, front + 5e-4);
+      EXPECT_GE(zx, back - 5e-4);
     }
   }
   EXPECT_GT(reach[1], reach[0] + 0.01);
-  // Static check of eq. 7 at the end: z = c + beta f_x + gamma n_y inside the box.
   std::printf("CoM reach without wrench %.4f m, with %.4f m\n", reach[0], reach[1]);
 }
 
