@@ -74,6 +74,20 @@ function(cocarry_add_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS};${COCARRY_TARGET}")
 endfunction()
 
+# cocarry_add_skipped_test(<name> REASON text [LABELS labels...]): a test that cannot be built
+# here (a dependency is missing) is still registered, as a CTest test that prints the reason and
+# reports "Skipped", so the CTest summary lists it instead of the test vanishing. The configure
+# step also warns.
+function(cocarry_add_skipped_test name)
+  cmake_parse_arguments(ARG "" "REASON" "LABELS" ${ARGN})
+  if(NOT COCARRY_BUILD_TESTS)
+    return()
+  endif()
+  message(WARNING "${name} is not built: ${ARG_REASON}. CTest reports it as skipped.")
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: ${ARG_REASON}")
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: " LABELS "${ARG_LABELS};${COCARRY_TARGET}")
+endfunction()
+
 # cocarry_add_benchmark(<name> SOURCES files... [DEPS targets...]): Google Benchmark, host only.
 function(cocarry_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})

@@ -22,6 +22,9 @@ if(TARGET cocarry_urdf)
     cocarry_add_test(test_model_bullet_oracle SOURCES test_model_bullet_oracle.cpp
       DEPS cocarry_urdf cocarry_model PkgConfig::BULLET64 LABELS host)
     target_compile_definitions(test_model_bullet_oracle PRIVATE COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots")
+  else()
+    cocarry_add_skipped_test(test_model_bullet_oracle LABELS host
+      REASON "pkg-config finds no bullet-float64 (Debian: libbullet-dev + libbullet-extras-dev), so the Bullet dynamics oracle of fw/model cannot run")
   endif()
 endif()
 
