@@ -13,7 +13,8 @@ if(TARGET cocarry_urdf)
     COCARRY_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots")
 endif()
 
-# Independent oracle: Bullet's btMultiBody in double precision (FACTS.md).
+# Independent oracle: Bullet's btMultiBody in double precision (pkg-config bullet-float64;
+# CMake's find_package(Bullet) gives single precision).
 if(TARGET cocarry_urdf)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(BULLET64 IMPORTED_TARGET bullet-float64)
@@ -21,6 +22,9 @@ if(TARGET cocarry_urdf)
     cocarry_add_test(test_model_bullet_oracle SOURCES test_model_bullet_oracle.cpp
       DEPS cocarry_urdf cocarry_model PkgConfig::BULLET64 LABELS host)
     target_compile_definitions(test_model_bullet_oracle PRIVATE COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots")
+  else()
+    cocarry_add_skipped_test(test_model_bullet_oracle LABELS host
+      REASON "pkg-config finds no bullet-float64 (Debian: libbullet-dev + libbullet-extras-dev), so the Bullet dynamics oracle of fw/model cannot run")
   endif()
 endif()
 
@@ -37,7 +41,7 @@ if(TARGET cocarry-model)
     COCARRY_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/toolchain/robots" COCARRY_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 endif()
 
-# Timing (reported in docs/notes/model.md, never asserted) and callgrind instruction counts.
+# Timing (reported in docs/model.md "Performance", never asserted) and callgrind instruction counts.
 cocarry_add_benchmark(bench_model SOURCES bench_model.cpp DEPS cocarry_model)
 
 # The general joint path (prismatic, continuous, oblique axes, rotated origins) on a run-time model.
