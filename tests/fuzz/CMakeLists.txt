@@ -106,6 +106,7 @@ cocarry_fuzzer(scenario
   SOURCES fuzz_scenario.cpp ${S}/sim/runner/scenario.cpp ${S}/sim/objects/object_spec.cpp
           ${S}/sim/human/human_behaviour.cpp ${S}/toolchain/common/host_io.cpp
           ${S}/sim/plant/servo_bank.cpp ${S}/sim/plant/multibody_builder.cpp  # the defaults of PlantSettings
+          ${S}/fw/fsm/settings.cpp  # controller.carry.fsm: FsmSettings::validate
   DEPS yaml-cpp PkgConfig::BULLET)
 cocarry_fuzzer(qp_file
   SOURCES fuzz_qp_file.cpp ${S}/toolchain/cli/qp/qp_file.cpp ${S}/toolchain/common/host_io.cpp)  # the reader needs only the header-only Problem
