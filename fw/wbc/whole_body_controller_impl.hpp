@@ -6,19 +6,13 @@
 
 #include <Eigen/Geometry>
 
+#include "fw/core/spatial/rotation.hpp"
 #include "fw/wbc/friction_cone.hpp"
 #include "fw/wbc/whole_body_controller.hpp"
 
 namespace cocarry::wbc {
 
 namespace detail {
-template <typename S>
-Eigen::Matrix<S, 3, 3> rotation_z(S yaw) {
-  const S c = std::cos(yaw), s = std::sin(yaw);
-  Eigen::Matrix<S, 3, 3> R;
-  R << c, -s, S(0), s, c, S(0), S(0), S(0), S(1);
-  return R;
-}
 /// Scalar 3-vector cross product. Eigen's packet cross product loads 4 lanes from a 3-vector,
 /// which GCC 12 rejects for float on aarch64 (-Warray-bounds, read past the object).
 template <typename S, typename A, typename B>
@@ -249,7 +243,7 @@ void WholeBodyController<S, NB, NF>::build_objective(const References& ref, cons
   if (cfg.swing && cfg.contact[0] != cfg.contact[1]) {
     const int slot = cfg.contact[0] ? kSlotRight : kSlotLeft;
     Pose t;
-    t.R = detail::rotation_z<S>(ref.swing_yaw);
+    t.R = core::rotation_z<S>(ref.swing_yaw);
     t.p = ref.swing_pos;
     Vec6 vd, ad;
     vd << ref.swing_vel, S(0), S(0), ref.swing_yaw_rate;
