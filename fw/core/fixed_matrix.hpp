@@ -25,7 +25,7 @@ using FixedCapacityRowVector = Eigen::Matrix<S, 1, Eigen::Dynamic, Eigen::RowMaj
 /// as for Eigen's resize). kCapacityExceeded (m unchanged) otherwise, kInvalidInput when negative
 /// or when a fixed dimension would have to change.
 template <typename Derived>
-Status resize_checked(Eigen::PlainObjectBase<Derived>& m, Eigen::Index rows, Eigen::Index cols) {
+[[nodiscard]] Status resize_checked(Eigen::PlainObjectBase<Derived>& m, Eigen::Index rows, Eigen::Index cols) {
   using M = Eigen::PlainObjectBase<Derived>;
   if (rows < 0 || cols < 0) return Status::kInvalidInput;
   if (M::RowsAtCompileTime != Eigen::Dynamic && rows != M::RowsAtCompileTime) return Status::kInvalidInput;
@@ -41,7 +41,7 @@ Status resize_checked(Eigen::PlainObjectBase<Derived>& m, Eigen::Index rows, Eig
 
 /// Vector form: resizes a fixed-capacity column or row vector to n entries.
 template <typename Derived>
-Status resize_checked(Eigen::PlainObjectBase<Derived>& v, Eigen::Index n) {
+[[nodiscard]] Status resize_checked(Eigen::PlainObjectBase<Derived>& v, Eigen::Index n) {
   using M = Eigen::PlainObjectBase<Derived>;
   static_assert(M::IsVectorAtCompileTime, "resize_checked(v, n) is for vectors");
   return M::ColsAtCompileTime == 1 ? resize_checked(v, n, 1) : resize_checked(v, 1, n);

@@ -29,7 +29,7 @@ class SpscRing {
   static constexpr std::uint32_t capacity() { return N; }
 
   /// Producer side. kCapacityExceeded (element dropped, overflow counted) when full.
-  Status push(const T& value) {
+  [[nodiscard]] Status push(const T& value) {
     const std::uint32_t head = head_.load(std::memory_order_relaxed);
     const std::uint32_t tail = tail_.load(std::memory_order_acquire);
     if (head - tail == N) {
@@ -42,7 +42,7 @@ class SpscRing {
   }
 
   /// Consumer side. kNotReady (out untouched) when empty.
-  Status pop(T& out) {
+  [[nodiscard]] Status pop(T& out) {
     const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
     const std::uint32_t head = head_.load(std::memory_order_acquire);
     if (head == tail) return Status::kNotReady;

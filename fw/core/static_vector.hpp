@@ -38,30 +38,30 @@ class StaticVector {
   bool full() const { return size_ == N; }
 
   /// kCapacityExceeded when full (the vector is unchanged).
-  Status push_back(const T& value) { return emplace_back(value); }
-  Status push_back(T&& value) { return emplace_back(std::move(value)); }
+  [[nodiscard]] Status push_back(const T& value) { return emplace_back(value); }
+  [[nodiscard]] Status push_back(T&& value) { return emplace_back(std::move(value)); }
   template <typename... Args>
-  Status emplace_back(Args&&... args) {
+  [[nodiscard]] Status emplace_back(Args&&... args) {
     if (size_ == N) return Status::kCapacityExceeded;
     ::new (static_cast<void*>(slot(size_))) T(std::forward<Args>(args)...);
     ++size_;
     return Status::kOk;
   }
   /// kOutOfRange when empty.
-  Status pop_back() {
+  [[nodiscard]] Status pop_back() {
     if (size_ == 0) return Status::kOutOfRange;
     --size_;
     slot(size_)->~T();
     return Status::kOk;
   }
   /// Removes element i, keeping the order of the others. kOutOfRange when i >= size().
-  Status erase(std::size_t i) {
+  [[nodiscard]] Status erase(std::size_t i) {
     if (i >= size_) return Status::kOutOfRange;
     for (std::size_t k = i; k + 1 < size_; ++k) *slot(k) = std::move(*slot(k + 1));
     return pop_back();
   }
   /// Grows with value-initialised elements or shrinks. kCapacityExceeded when n > N (unchanged).
-  Status resize(std::size_t n) {
+  [[nodiscard]] Status resize(std::size_t n) {
     if (n > N) return Status::kCapacityExceeded;
     while (size_ > n) (void)pop_back();
     while (size_ < n) (void)emplace_back();

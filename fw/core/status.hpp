@@ -38,6 +38,6 @@ constexpr const char* to_string(Status s) {
   return "unknown";
 }
 
-constexpr bool ok(Status s) { return s == Status::kOk; }
+[[nodiscard]] constexpr bool ok(Status s) { return s == Status::kOk; }
 
 }  // namespace cocarry

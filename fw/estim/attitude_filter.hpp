@@ -25,7 +25,7 @@ struct AttitudeSettings {
   std::uint64_t timeout_us = 20000;
   S gravity = S(9.81);
   bool init_from_accel = true;     ///< first valid sample sets roll/pitch from the accel
-  Status validate() const;
+  [[nodiscard]] Status validate() const;
 };
 
 template <typename S>
@@ -42,7 +42,7 @@ struct AttitudeEstimate {
 template <typename S>
 class AttitudeFilter {
  public:
-  Status configure(const AttitudeSettings<S>& settings, const Eigen::Quaternion<S>& initial);
+  [[nodiscard]] Status configure(const AttitudeSettings<S>& settings, const Eigen::Quaternion<S>& initial);
   const AttitudeEstimate<S>& update(const ImuSample<S>& sample, std::uint64_t now_us);
   const AttitudeEstimate<S>& output() const { return out_; }
 

@@ -30,7 +30,7 @@ struct ExternalWrenchSettings {
   S torque_limit = wrist_limits<S>().torque;         ///< [N m] per axis range
   std::uint64_t timeout_us = 20000;                  ///< older samples are stale (4 ticks)
   S gravity = S(9.81);                               ///< [m/s^2]
-  Status validate() const;
+  [[nodiscard]] Status validate() const;
 };
 
 template <typename S>
@@ -49,7 +49,7 @@ class ExternalWrenchEstimator {
   using Vec3 = Eigen::Matrix<S, 3, 1>;
 
   /// kInvalidInput if the settings do not validate (the estimator is then unusable).
-  Status configure(const ExternalWrenchSettings<S>& settings);
+  [[nodiscard]] Status configure(const ExternalWrenchSettings<S>& settings);
 
   /// One tick. A sensor whose sample is NaN/saturated/stale contributes its last valid
   /// reading (held, re-expressed with the current pose); its status is reported. Until a sensor
@@ -59,10 +59,10 @@ class ExternalWrenchEstimator {
 
   /// Takes the current compensated per-hand wrenches (world frame) as the load model.
   /// kNotReady unless every active sensor is fresh this tick (never capture held values).
-  Status capture_load();
+  [[nodiscard]] Status capture_load();
   /// Load model from a known object mass [kg] and the robot's share of its weight in [0, 1],
   /// split equally between the active hands.
-  Status set_load_share(S object_mass, S share);
+  [[nodiscard]] Status set_load_share(S object_mass, S share);
   void clear_load();
 
   const ExternalWrench<S>& output() const { return out_; }

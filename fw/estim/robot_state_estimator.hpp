@@ -41,13 +41,13 @@ struct RobotStateSettings {
   int wrist_sensor_frame[2] = {-1, -1};      ///< wrist F/T of grasp points 1 (right), 2 (left)
   S encoder_tolerance = S(0.05);             ///< [rad] |encoder - command| above which kOutOfRange
   std::uint64_t encoder_timeout_us = 20000;
-  Status validate() const;
+  [[nodiscard]] Status validate() const;
 };
 
 /// Frames of the firmware robot (LeftFoot/RightFoot soles, Left/RightFootForceSensor,
 /// RightWristForceSensor, LeftWristForceSensor), two wrist sensors.
 template <typename S>
-Status robot_default_state_settings(RobotStateSettings<S>& s);
+[[nodiscard]] Status robot_default_state_settings(RobotStateSettings<S>& s);
 
 /// Raw samples of one tick in model conventions (the application converts the board's frame).
 template <typename S>
@@ -95,7 +95,7 @@ class RobotStateEstimator {
   using Vec3 = Eigen::Matrix<S, 3, 1>;
 
   /// The model must outlive the estimator. base0: the base orientation the IMU filter starts from.
-  Status configure(const ModelT& model, const RobotStateSettings<S>& settings, const Eigen::Quaternion<S>& base0);
+  [[nodiscard]] Status configure(const ModelT& model, const RobotStateSettings<S>& settings, const Eigen::Quaternion<S>& base0);
 
   /// One tick (allocation-free, never throws). q, v: the model state the controller integrated
   /// last tick; q_cmd: its joint command; contact: [left, right] feet in contact in that state.

@@ -37,7 +37,7 @@ inline bool is_stale(std::uint64_t stamp_us, std::uint64_t now_us, std::uint64_t
 
 /// Classifies a reading: kInvalidInput (NaN/Inf), kOutOfRange (saturated), kStale, or kOk.
 template <typename DerivedA, typename DerivedB, typename S>
-Status check_sample(const Eigen::MatrixBase<DerivedA>& a, S limit_a, const Eigen::MatrixBase<DerivedB>& b,
+[[nodiscard]] Status check_sample(const Eigen::MatrixBase<DerivedA>& a, S limit_a, const Eigen::MatrixBase<DerivedB>& b,
                     S limit_b, std::uint64_t stamp_us, std::uint64_t now_us, std::uint64_t timeout_us) {
   if (!all_finite(a) || !all_finite(b)) return Status::kInvalidInput;
   if (any_saturated(a, limit_a) || any_saturated(b, limit_b)) return Status::kOutOfRange;

@@ -28,7 +28,7 @@ struct ZmpSettings {
   S torque_limit = ankle_limits<S>().torque;   ///< [N m] per axis sensor range
   std::uint64_t timeout_us = 20000;
   S gravity = S(9.81);
-  Status validate() const;
+  [[nodiscard]] Status validate() const;
 };
 
 template <typename S>
@@ -47,7 +47,7 @@ struct ZmpEstimate {
 template <typename S>
 class ZmpEstimator {
  public:
-  Status configure(const ZmpSettings<S>& settings);
+  [[nodiscard]] Status configure(const ZmpSettings<S>& settings);
   /// samples/poses indexed by FootIndex (left, right).
   const ZmpEstimate<S>& update(const WrenchSample<S> samples[2], const FramePose<S> poses[2], std::uint64_t now_us);
   const ZmpEstimate<S>& output() const { return out_; }

@@ -538,7 +538,7 @@ void integrate(const Model<S, NB, NF>& m, const typename Model<S, NB, NF>::Confi
 /// kInvalidInput if q or v has a non-finite entry in its first nq / nv entries or the base
 /// quaternion's norm is off by more than 1e-3; data is not touched.
 template <typename S, int NB, int NF>
-Status check_state(const Model<S, NB, NF>& m, const typename Model<S, NB, NF>::ConfigVector& q,
+[[nodiscard]] Status check_state(const Model<S, NB, NF>& m, const typename Model<S, NB, NF>::ConfigVector& q,
                    const typename Model<S, NB, NF>::TangentVector& v) {
   for (int i = 0; i < m.nq; ++i)
     if (!(q[i] - q[i] == S(0))) return Status::kInvalidInput;

@@ -78,7 +78,7 @@ inline bool finite_all(const double* x, int n) {
 /// parent that does not precede its child, a non-finite number or a non-positive merged mass.
 /// `m` is left untouched on failure.
 template <typename S, int NB, int NF>
-Status build_model(const RobotTables& t, Model<S, NB, NF>& m) {
+[[nodiscard]] Status build_model(const RobotTables& t, Model<S, NB, NF>& m) {
   if (t.nbodies < 1 || t.nframes < 0) return Status::kInvalidInput;
   if (t.nbodies > NB || t.nframes > NF) return Status::kCapacityExceeded;
   for (int b = 0; b < t.nbodies; ++b) {

@@ -42,7 +42,7 @@ static_assert(RobotModel<double>::kMaxNq == kNq && RobotModel<double>::kMaxNv ==
 
 /// Fills the firmware robot's model from its generated tables (once, at initialisation).
 template <typename S>
-Status build_robot_model(RobotModel<S>& model) {
+[[nodiscard]] Status build_robot_model(RobotModel<S>& model) {
   return build_model(robot::kTables, model);
 }
 

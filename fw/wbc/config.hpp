@@ -79,7 +79,7 @@ inline constexpr SubtaskConfig kSubtasks[static_cast<int>(WbcState::kCount)] = {
 constexpr const SubtaskConfig& subtask(WbcState s) { return kSubtasks[static_cast<int>(s)]; }
 
 /// Outcome of one controller tick (richer than cocarry::Status; to_status() maps it).
-enum class WbcStatus : std::uint8_t {
+enum class [[nodiscard]] WbcStatus : std::uint8_t {
   kOk = 0,
   kNotConfigured,     ///< configure() not called or failed: no command
   kInvalidReference,  ///< NaN/Inf in the references: failure policy applied

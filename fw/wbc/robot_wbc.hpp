@@ -15,11 +15,11 @@ using RobotController = WholeBodyController<S, model::kNbodies, model::kNframes>
 /// "RightGrasp"/"LeftGrasp" as grasp points 1 and 2 (object frame midway between them).
 /// kInvalidInput when a frame or surface is missing from the tables.
 template <typename S>
-Status robot_default_settings(WbcSettings<S>& s);
+[[nodiscard]] Status robot_default_settings(WbcSettings<S>& s);
 
 /// Half-sitting posture with the arms forward for carrying; base height so that the soles are at z = 0.
 template <typename S>
-Status robot_standing_configuration(const model::RobotModel<S>& m, model::RobotData<S>& d,
+[[nodiscard]] Status robot_standing_configuration(const model::RobotModel<S>& m, model::RobotData<S>& d,
                                     typename model::RobotModel<S>::ConfigVector& q);
 
 extern template class WholeBodyController<double, model::kNbodies, model::kNframes>;

@@ -71,7 +71,7 @@ struct WbcSettings {
     return s;
   }
 
-  Status validate() const {
+  [[nodiscard]] Status validate() const {
     const bool pos = dt > S(0) && w_com >= S(0) && w_torso >= S(0) && w_swing >= S(0) && w_grasp >= S(0) &&
                      w_object >= S(0) && w_posture >= S(0) && w_lambda > S(0) && w_regularisation >= S(0) &&
                      friction_coefficient > S(0) && guard_force > S(0) && failure_damping >= S(0) &&

@@ -38,7 +38,7 @@ struct StabilizerSettings {
   S max_attitude_correction = S(0.1);  ///< [rad] per axis saturation
   S gravity = S(9.81);             ///< [m/s^2]
   S dt = core::control_period_seconds<S>();  ///< [s] tick
-  Status validate() const;
+  [[nodiscard]] Status validate() const;
 };
 
 /// Pure DCM law: ZMP correction dz (x, y) for a DCM error, before saturation.
@@ -85,7 +85,7 @@ struct StabilizerOutput {
 template <typename S>
 class Stabilizer {
  public:
-  Status configure(const StabilizerSettings<S>& settings);
+  [[nodiscard]] Status configure(const StabilizerSettings<S>& settings);
   void reset();
   const StabilizerOutput<S>& update(const StabilizerInput<S>& in);
   const StabilizerOutput<S>& output() const { return out_; }

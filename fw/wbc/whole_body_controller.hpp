@@ -99,11 +99,11 @@ class WholeBodyController {
 
   /// Stores the model (by reference: it must outlive the controller), validates the settings
   /// and seeds the model state with (q0, 0). kInvalidInput for bad settings/frames or q0.
-  Status configure(const ModelT& model, const WbcSettings<S>& settings, const ConfigVector& q0);
+  [[nodiscard]] Status configure(const ModelT& model, const WbcSettings<S>& settings, const ConfigVector& q0);
   /// The subtask of the next ticks. Entering kSqueeze clears the guarded-move latches.
-  Status set_state(WbcState s);
+  [[nodiscard]] Status set_state(WbcState s);
   /// Re-seeds the model state (start-up, after a fault) from a measured/estimated state.
-  Status reset_state(const ConfigVector& q, const TangentVector& v);
+  [[nodiscard]] Status reset_state(const ConfigVector& q, const TangentVector& v);
   /// One 5 ms tick: assemble, solve (warm-started), integrate.
   const Output& update(const References& ref);
 

@@ -145,7 +145,8 @@ const TickOutput<S>& WholeBodyTick<S>::update(const wpg::WpgReference<S>& ref, c
   st_in_.tilt_measured = est.tilt_measured;
   st_in_.tilt_model = est.tilt_model;
   st_in_.attitude_valid = est.attitude_valid();
-  if (solve_state != wbc_.state()) wbc_.set_state(solve_state);
+  // solve_state comes from select_state() of a state checked above, so set_state() cannot refuse it.
+  if (solve_state != wbc_.state()) static_cast<void>(wbc_.set_state(solve_state));
   out_.state = solve_state;
 
   st_in_.com_ref = ref.com_pos;

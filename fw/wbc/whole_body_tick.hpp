@@ -36,12 +36,12 @@ template <typename S>
 struct TickSettings {
   WbcSettings<S> wbc{};
   StabilizerSettings<S> stabilizer{};
-  Status validate() const;
+  [[nodiscard]] Status validate() const;
 };
 
 /// Defaults for the firmware robot: robot_default_settings() plus the contact drift correction.
 template <typename S>
-Status robot_default_tick_settings(TickSettings<S>& s);
+[[nodiscard]] Status robot_default_tick_settings(TickSettings<S>& s);
 
 /// Manipulation targets from the FSM (pregrasp, squeeze, lift, place): grasp points and object.
 template <typename S>
@@ -51,7 +51,7 @@ struct ManipulationReference {
   Pose object{};
 };
 
-enum class TickStatus : std::uint8_t {
+enum class [[nodiscard]] TickStatus : std::uint8_t {
   kOk = 0,
   kNotConfigured,    ///< configure() not called or failed: no command
   kInvalidInput,     ///< FSM state out of range: previous state kept, tick run with it
@@ -101,7 +101,7 @@ class WholeBodyTick {
   /// The model must outlive the tick. q0: the standing configuration the robot starts from; the
   /// posture task's target and the torso's reference orientation (relative to the feet's yaw)
   /// are taken from it. kInvalidInput for bad settings or q0.
-  Status configure(const ModelT& model, const TickSettings<S>& settings, const ConfigVector& q0);
+  [[nodiscard]] Status configure(const ModelT& model, const TickSettings<S>& settings, const ConfigVector& q0);
   /// One 5 ms tick (allocation-free, never throws).
   const TickOutput<S>& update(const wpg::WpgReference<S>& ref, const estim::RobotStateEstimate<S>& est,
                               const ManipulationReference<S>& manip, WbcState fsm_state);

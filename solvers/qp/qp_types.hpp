@@ -9,7 +9,7 @@ namespace cocarry::qp {
 
 /// Outcome of one solve. Only kOptimal writes the Solution; every other status leaves the
 /// caller's previous Solution untouched.
-enum class QpStatus : std::uint8_t {
+enum class [[nodiscard]] QpStatus : std::uint8_t {
   kOptimal = 0,          ///< KKT conditions met to the settings' tolerances
   kInfeasible,           ///< no x satisfies the constraints (inconsistent equalities, empty box, ...)
   kIterationLimit,       ///< Settings::max_iterations active-set changes were not enough
@@ -31,7 +31,7 @@ constexpr const char* to_string(QpStatus s) {
 }
 
 /// Map onto the project-wide status (fw/core/status.hpp).
-constexpr Status to_status(QpStatus s) {
+[[nodiscard]] constexpr Status to_status(QpStatus s) {
   switch (s) {
     case QpStatus::kOptimal: return Status::kOk;
     case QpStatus::kInfeasible: return Status::kInfeasible;
@@ -81,7 +81,7 @@ struct Settings {
   /// kOk when every field is in range (max_iterations >= 1, tolerances in (0, 1),
   /// regularization >= 0 and finite, refinement_steps in 0..3, refinement_threshold in [0, 1]),
   /// kInvalidInput otherwise.
-  Status validate() const {
+  [[nodiscard]] Status validate() const {
     const bool tol_ok = primal_tolerance > 0.0 && primal_tolerance < 1.0 && dependence_tolerance > 0.0 &&
                         dependence_tolerance < 1.0 && pd_tolerance > 0.0 && pd_tolerance < 1.0;
     const bool reg_ok = regularization >= 0.0 && regularization < 1e30;  // false for NaN too

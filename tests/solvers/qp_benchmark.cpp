@@ -100,7 +100,10 @@ void BM_MpcWarmDrift(benchmark::State& state) {
     settings.warm_start = true;
     Info info;
     ws->reset();
-    solve(*problem, settings, *ws, *sol, info);  // tick 0 (cold)
+    if (solve(*problem, settings, *ws, *sol, info) != QpStatus::kOptimal) {  // tick 0 (cold)
+      state.SkipWithError("the cold solve of tick 0 failed");
+      return;
+    }
     std::mt19937_64 rng(7);
     std::normal_distribution<double> N(0.0, 1.0);
     Stats s;
@@ -140,7 +143,10 @@ void BM_WbcWarmAllChanged(benchmark::State& state) {
     settings.warm_start = true;
     Info info;
     ws->reset();
-    solve(*problem, settings, *ws, *sol, info);  // tick 0 (cold)
+    if (solve(*problem, settings, *ws, *sol, info) != QpStatus::kOptimal) {  // tick 0 (cold)
+      state.SkipWithError("the cold solve of tick 0 failed");
+      return;
+    }
     std::mt19937_64 rng(7);
     std::normal_distribution<double> N(0.0, 1.0);
     Stats s;

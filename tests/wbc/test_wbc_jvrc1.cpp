@@ -115,7 +115,7 @@ TEST(WbcJvrc1, TracksTheLeaderWpgCoMAtTenCentimetresPerSecond) {
     ASSERT_GT(log.samples.size(), 1000u);
     // Settle the CoM onto the WPG's initial CoM in double support (2 s, cosine), then walk.
     const Vec3 c0 = r.com(r.q0), c1 = log.samples.front().ref.com_pos;
-    r.wbc.set_state(walking_state(wpg::SupportPhase::kDoubleSupport, hold));
+    ASSERT_EQ(r.wbc.set_state(walking_state(wpg::SupportPhase::kDoubleSupport, hold)), Status::kOk);
     const double T = 2.0, pi = 3.141592653589793;
     for (int k = 1; k <= 500; ++k) {
       const double t = std::min(k * 0.005, T), s = 0.5 - 0.5 * std::cos(pi * t / T);
@@ -130,7 +130,7 @@ TEST(WbcJvrc1, TracksTheLeaderWpgCoMAtTenCentimetresPerSecond) {
     for (const auto& sample : log.samples) {
       const auto& w = sample.ref;
       const WbcState st = walking_state(w.phase, hold);
-      r.wbc.set_state(st);
+      ASSERT_EQ(r.wbc.set_state(st), Status::kOk);
       steps += (w.phase != last && w.phase != wpg::SupportPhase::kDoubleSupport) ? 1 : 0;
       last = w.phase;
       r.ref.com = w.com_pos;

@@ -147,7 +147,7 @@ TEST(WbcStates, EveryStateSolvesAndSwitchingNeverAllocates) {
     for (int round = 0; round < 2; ++round) {
       for (int s = 0; s < static_cast<int>(WbcState::kCount); ++s) {
         const auto st = static_cast<WbcState>(s);
-        rig.wbc->set_state(st);
+        failures += ok(rig.wbc->set_state(st)) ? 0 : 1;  // counted: no gtest macro inside the scope
         if (st == WbcState::kLeftSingleSupport || st == WbcState::kHoldLeftSingleSupport) {
           rig.ref.swing_pos = d.opf[kRightFoot];
         } else if (st == WbcState::kRightSingleSupport || st == WbcState::kHoldRightSingleSupport) {

@@ -61,7 +61,9 @@ TEST(WbcTick, StabilizerOffEqualsTheBareControllerBitForBit) {
     ref.com = r.ref.com_pos;
     ref.com_vel = r.ref.com_vel;
     ref.com_acc = r.ref.com_acc;
-    if (c.state() != state) c.set_state(state);
+    if (c.state() != state) {
+      ASSERT_EQ(c.set_state(state), Status::kOk) << k;
+    }
     const auto& b = c.update(ref);
     ASSERT_EQ(b.status, WbcStatus::kOk) << k;
     ASSERT_EQ(out.wbc_status, WbcStatus::kOk) << k;

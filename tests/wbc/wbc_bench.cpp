@@ -77,12 +77,12 @@ struct BareCase {
     model::center_of_mass(model, data, q0);
     c0 = data.com;
     ref.com = c0;
-    wbc.set_state(WbcState::kHoldDoubleSupport);
+    if (!ok(wbc.set_state(WbcState::kHoldDoubleSupport))) return false;
     if (single) {
       // Move the CoM over the left sole in 2 s, then lift the right foot.
       const Vec3 c1(left.x(), left.y(), c0.z());
       const double T = 2.0;
-      wbc.set_state(WbcState::kDoubleSupport);
+      if (!ok(wbc.set_state(WbcState::kDoubleSupport))) return false;
       for (int i = 1; i <= 500; ++i) {
         const double t = std::min(i * 0.005, T);
         ref.com = c0 + (0.5 - 0.5 * std::cos(kPi * t / T)) * (c1 - c0);
@@ -92,9 +92,11 @@ struct BareCase {
       }
       c0 = c1;
       ref.com_vel.setZero();
-      wbc.set_state(WbcState::kLeftSingleSupport);
+      if (!ok(wbc.set_state(WbcState::kLeftSingleSupport))) return false;
     }
-    for (int i = 0; i < 200; ++i) tick();  // warm-up: the warm start is in steady state
+    for (int i = 0; i < 200; ++i) {  // warm-up: the warm start is in steady state
+      if (tick() != WbcStatus::kOk) return false;
+    }
     return true;
   }
 
@@ -151,7 +153,7 @@ struct TickCase {
     }
     for (int i = 0; i < 200; ++i) {
       synthesise();
-      tick();
+      if (tick() != WbcStatus::kOk) return false;
     }
     return true;
   }

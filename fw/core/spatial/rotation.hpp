@@ -66,7 +66,7 @@ Vector4<S> quaternion_to_xyzw(const Eigen::Quaternion<S>& q) {
 /// Normalises xyzw in place. kInvalidInput when non-finite or |q| is not within `tolerance` of 1
 /// (a quaternion that far off is a corrupted input, not rounding).
 template <typename S>
-Status normalize_quaternion_checked(Vector4<S>& xyzw, S tolerance = S(1e-3)) {
+[[nodiscard]] Status normalize_quaternion_checked(Vector4<S>& xyzw, S tolerance = S(1e-3)) {
   if (!xyzw.allFinite()) return Status::kInvalidInput;
   const S n = xyzw.norm();
   if (!(std::abs(n - S(1)) <= tolerance)) return Status::kInvalidInput;

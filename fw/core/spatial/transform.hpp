@@ -14,7 +14,7 @@ struct Transform {
   static Transform identity() { return Transform{}; }
   /// From a position and an xyzw quaternion; kInvalidInput (out untouched) when non-finite or
   /// the quaternion is not unit within tolerance.
-  static Status from_position_quaternion(const Vector3<S>& position, Vector4<S> xyzw, Transform& out) {
+  [[nodiscard]] static Status from_position_quaternion(const Vector3<S>& position, Vector4<S> xyzw, Transform& out) {
     if (!position.allFinite() || !ok(normalize_quaternion_checked(xyzw))) return Status::kInvalidInput;
     out.R = quaternion_to_matrix(xyzw);
     out.p = position;
