@@ -10,6 +10,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache where installed: rebuilds of a second worktree or a clean build dir hit the cache.
+find_program(COCARRY_CCACHE ccache)
+if(COCARRY_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${COCARRY_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${COCARRY_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(CocarryTarget)      # COCARRY_TARGET: host | linux-cross | bare-metal
 include(CocarryHelpers)     # cocarry_firmware_library, cocarry_add_test, cocarry_add_benchmark
