@@ -1,7 +1,7 @@
 #pragma once
 // Compile-time sizes of the walking pattern generator (one header, checked where they meet).
 // Every gait phase uses the same storage: footsteps that are not free in the current horizon
-// are fixed by their bounds, never removed (CONVENTIONS.md: no resizing at state changes).
+// are fixed by their bounds, never removed (no resizing at state changes: bounded time).
 #include <cstdint>
 
 #include "fw/core/time.hpp"

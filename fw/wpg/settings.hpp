@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the walking pattern generator, read at initialisation (CONVENTIONS.md); the
+// Parameters of the walking pattern generator, read at initialisation; the
 // mode and its weights can change at run time (Wpg::request()).
 // Defaults: JVRC-1 (62.4 kg, CoM ~0.8 m, 0.20 x 0.08 m soles) and the spec's experiments
 // (t_swf = 0.7 s, r_sth = 0.07 m, 0.1 m/s); the whole-body side passes the model's real values.

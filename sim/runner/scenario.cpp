@@ -210,18 +210,11 @@ void parse_carry(Section c, Scenario& sc) {
   if (!found)
     fail(c.has("case") ? c.get("case") : c.node(),
          "key 'controller.carry.case': expected table, pipe_shoulder, stretcher, bucket, pipe_side or pipe_front, got '" + name + "'");
-  if (c.has("role")) {
-    const std::string r = c.string("role", "");
-    if (r == "leader") cs.task.role = Role::kLeader;
-    else if (r == "follower") cs.task.role = Role::kFollower;
-    else fail(c.get("role"), "key 'controller.carry.role': expected leader or follower");
-  }
-  if (c.has("variant")) {
-    const std::string v = c.string("variant", "");
-    if (v == "two_handed") cs.task.variant = HandVariant::kTwoHanded;
-    else if (v == "one_handed") cs.task.variant = HandVariant::kOneHanded;
-    else fail(c.get("variant"), "key 'controller.carry.variant': expected two_handed or one_handed");
-  }
+  if (c.has("role"))
+    cs.task.role = c.choice("role", "", {"leader", "follower"}) == "leader" ? Role::kLeader : Role::kFollower;
+  if (c.has("variant"))
+    cs.task.variant =
+        c.choice("variant", "", {"two_handed", "one_handed"}) == "two_handed" ? HandVariant::kTwoHanded : HandVariant::kOneHanded;
   if (c.has("half_extents")) {
     cs.task.half_extents = c.vec3("half_extents", Range::positive(kMaxSize));
     sc.carry_half_extents_given = true;
@@ -233,9 +226,7 @@ void parse_carry(Section c, Scenario& sc) {
     cs.lead_yaw_rate = v.z();
   }
   cs.carry_distance = c.number("carry_distance", cs.carry_distance, Range::non_negative(kMaxDistance));
-  cs.hand_orientation = c.string("hand_targets", "pose") == "pose";
-  if (c.has("hand_targets") && c.string("hand_targets", "") != "pose" && c.string("hand_targets", "") != "position")
-    fail(c.get("hand_targets"), "key 'controller.carry.hand_targets': expected pose or position");
+  cs.hand_orientation = c.choice("hand_targets", "pose", {"pose", "position"}) == "pose";
   if (c.has("fsm")) {
     Section f(c.get("fsm"), "controller.carry.fsm");
     FsmSettings& fs = cs.fsm;

@@ -1,4 +1,4 @@
-# Bucket (SCENARIOS.md: 0.3 m diameter, 6 kg, handle at 0.7 m; side by side, same heading): the
+# Bucket (typical bucket: 0.3 m diameter, 6 kg, handle at 0.7 m; side by side, same heading): the
 # robot's right hand and the partner's hand share the one handle, 4 cm either side of its middle.
 # Both grip by a point grasp / with no angular stiffness, so the split of the weight follows from
 # the moment balance (test_sim_statics); the robot's right arm hangs in the standing posture.

@@ -1,4 +1,4 @@
-# Front wrap (SCENARIOS.md pipe-front / the spec's "front-wrap box"): a 5 kg flat box hugged to the
+# Front wrap (the pipe-in-front case / the spec's "front-wrap box"): a 5 kg flat box hugged to the
 # chest, cradled on both forearms (elbows bent past 90 deg so it slides back against the chest),
 # the hands pitched up in front of it. Held by contact and friction only: no grasp constraint.
 # Load path: forearms (ELBOW_Y links) carry the weight, the chest stops it, the wrists carry ~0.

@@ -4,7 +4,7 @@
 # sensors measure, eq. 17-19; the predicted wrench is the mean of the last gait cycle). Shows:
 # the interaction force (max, mean), the distance kept, the robot's travel, the stop during the
 # pause. Choices (docs/wpg.md "Follower in closed loop"):
-# - partner arm 250 N/m, 40 N s/m (SCENARIOS.md: 100-1000 N/m, 20-60 N s/m): the arm acts at hand
+# - partner arm 250 N/m, 40 N s/m (a human arm: 100-1000 N/m, 20-60 N s/m): the arm acts at hand
 #   height h ~ 0.95 m; above m g / h ~ 650 N/m a sideways spring there pushes the ZMP away from the
 #   stance foot faster than the CoM sway brings it in, and the robot cannot shift its weight to
 #   step. At 1000 N/m the robot fell at 8 s in every variant; 300-600 N/m fell too.
@@ -31,5 +31,5 @@ human:
   heading: [1.0, 0.0, 0.0]
   start: 2.0
   pauses: [[32.0, 34.0]]
-  stiffness: 250         # a compliant arm (100-1000 N/m, SCENARIOS.md; see above)
+  stiffness: 250         # a compliant arm (100-1000 N/m; see above)
   damping: 40

@@ -1,5 +1,8 @@
 # The robot leads: it walks 0.1 m/s for 3 m holding a 5 kg box whose far end the simulated partner
-# holds as a compliant follower (it walks where the box pulls it).
+# holds as a compliant follower (it walks where the box pulls it). The partner's arm is compliant,
+# 250 N/m and 40 N s/m (a human arm: 100-1000 N/m): at hand height h ~ 0.95 m a sideways spring
+# stiffer than m g / h ~ 650 N/m pushes the ZMP off the stance foot as the gait sways the box
+# (docs/wpg.md "Follower in closed loop"); at 1000 N/m the robot fell sideways at about 7 s.
 name: lead_partner
 duration: 34.0
 controller:
@@ -17,6 +20,6 @@ object:
 human:
   behaviour: follower
   handle: human
-  stiffness: 1000
-  damping: 60
+  stiffness: 250
+  damping: 40
   follower_damping: 60

@@ -1,4 +1,4 @@
-# Pipe on the shoulder (SCENARIOS.md pipe-shoulder): a 2.5 x 0.12 x 0.12 m, 8 kg beam rests on the
+# Pipe on the shoulder (the pipe-on-the-shoulder case): a 2.5 x 0.12 x 0.12 m, 8 kg beam rests on the
 # right shoulder (flat top of the R_SHOULDER_P link), the partner behind holds its rear end
 # (1.2 m behind the centre) like a hinge (no angular stiffness). Held by contact and friction; the
 # right hand does not steady it (see docs/sim.md). Statics: shoulder 0.78 m g, partner 0.22 m g.

@@ -1,4 +1,4 @@
-# Stretcher (SCENARIOS.md: 2.0 x 0.6 m, 8 kg) held at its -x end by both hands, the partner holds
+# Stretcher (typical stretcher: 2.0 x 0.6 m, 8 kg) held at its -x end by both hands, the partner holds
 # the +x end (hold). The firmware's Fig. 12 case replaces "hold" by a leader with
 # speed: 0.1, pauses: [[13, 15]] once the walking controller drives the robot.
 name: stretcher_hold

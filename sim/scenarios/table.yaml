@@ -1,4 +1,4 @@
-# Table (SCENARIOS.md: 1.2 x 0.7 m top, 0.75 m high, 10 kg; far, front-front): the robot holds one
+# Table (typical table: 1.2 x 0.7 m top, 0.75 m high, 10 kg; far, front-front): the robot holds one
 # short side with both hands (point grasps: forces only), the partner faces it across the table and
 # holds the other side 0.1 m in from the edge, with no angular stiffness. The robot's share is then
 # m g (x_h - x_c) / (x_h - x_r) plus the lever of the horizontal forces (test_sim_statics).

@@ -71,10 +71,7 @@ TEST(SimClosedLoop, Fig8LeaderWalksAtTheCommandedSpeed) {
   EXPECT_LT(s.fw.com_rms_mm, 25.0);
 }
 
-// Disabled: the robot falls sideways at about 7 s (the feet step right while the partner's arm
-// pushes the box up by up to 130 N in single support; the CoM estimate leaves the support polygon
-// laterally). It stays in the suite so that the fix re-enables it; see docs/app.md.
-TEST(SimClosedLoop, DISABLED_LeadsThePartnerHoldingTheBox) {
+TEST(SimClosedLoop, LeadsThePartnerHoldingTheBox) {
   // 12 s: 1 s ramp, then the robot walks 0.1 m/s holding the box, the partner complies.
   const RunSummary s = run_file("lead_partner.yaml", 12.0);
   expect_healthy(s);

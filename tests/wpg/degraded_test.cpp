@@ -1,4 +1,4 @@
-// Degraded behaviour (issue #12): a failed MPC never leaves the reference following nonsense.
+// Degraded behaviour: a failed MPC never leaves the reference following nonsense.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
