@@ -22,6 +22,7 @@
 
 #include "boards/hal/board.hpp"
 #include "fw/app/carry_stage.hpp"
+#include "fw/app/command.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/app/sensor_input.hpp"
 #include "fw/app/servo_gains.hpp"
@@ -139,6 +140,9 @@ class Controller {
   std::uint32_t rejected_requests() const { return rejected_requests_; }
   exec::SafeStopReason safe_stop_reason() const { return stop_reason_; }
   TelemetryRing& telemetry() { return ring_; }
+  /// Commands from a non-real-time thread (the DDS bridge: the only producer), drained and
+  /// applied at the start of each tick (command.hpp).
+  CommandRing& commands() { return commands_; }
   std::uint32_t telemetry_dropped() const { return telemetry_dropped_; }
   const TelemetryRecord& last_record() const { return record_; }
   /// The standing posture the ramp goes to: joint j in model order [rad].
@@ -162,6 +166,8 @@ class Controller {
   Status write();
   Status publish(const exec::FrameContext& ctx);
   Status activate(const exec::FrameContext& ctx);
+  void apply_commands();
+  Status apply(const CommandRecord& c);
   void free_com_height();
   static constexpr S kComHeightRate = S(0.015);  ///< [m/s] CoM height offset back to the WPG's c_z
   static constexpr S kComHeightLead = S(0.04);   ///< [m] saturation of the hands' height error the CoM follows
@@ -202,6 +208,10 @@ class Controller {
   TelemetryRing ring_{};
   TelemetryRecord record_{};
   std::uint32_t telemetry_dropped_ = 0;
+  CommandRing commands_{};
+  CommandRecord last_command_{};
+  Status command_status_ = Status::kOk;
+  std::uint32_t commands_applied_ = 0;
 };
 
 }  // namespace cocarry::app

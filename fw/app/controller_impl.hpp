@@ -67,6 +67,7 @@ void Controller<Board, S>::enter_safe_stop(exec::SafeStopReason why) {
 
 template <class Board, typename S>
 Status Controller<Board, S>::read(const exec::FrameContext& ctx) {
+  apply_commands();  // the start of the tick: commands act on this tick's stages
   read_status_ = board_->read(frame_);
   faults_ = to_robot_sensors(frame_, sensors_);
   if (phase_ == Phase::kStartup && faults_.joints == 0 && frame_.n_joints == kNj) {
@@ -79,6 +80,39 @@ Status Controller<Board, S>::read(const exec::FrameContext& ctx) {
     phase_ = Phase::kRamp;
   }
   return read_status_;
+}
+
+template <class Board, typename S>
+void Controller<Board, S>::apply_commands() {
+  CommandRecord c;
+  for (std::uint32_t n = 0; n < kCommandCapacity && ok(commands_.pop(c)); ++n) {  // bounded: one ring's worth
+    command_status_ = apply(c);
+    last_command_ = c;
+    ++commands_applied_;
+  }
+}
+
+template <class Board, typename S>
+Status Controller<Board, S>::apply(const CommandRecord& c) {
+  const auto carry = [this](CarryRequest r) {
+    if (!carry_.enabled()) return Status::kNotReady;  // no carrying FSM: scripted modes
+    carry_request(r);
+    return Status::kOk;
+  };
+  switch (c.kind) {
+    case CommandKind::kStart: return carry(CarryRequest::kStart);
+    case CommandKind::kPlace: return carry(CarryRequest::kPlace);
+    case CommandKind::kReset: return carry(CarryRequest::kReset);
+    case CommandKind::kRole:
+      if (c.role == CommandRole::kLeader) return carry(CarryRequest::kLeader);
+      if (c.role == CommandRole::kFollower) return carry(CarryRequest::kFollower);
+      return Status::kInvalidInput;
+    case CommandKind::kStop: return request_mode(ModeCommand{Behaviour::kStand, walking_.mode().hold, 0.0, 0.0, 0.0});
+    case CommandKind::kMode: return request_mode(c.mode);
+    case CommandKind::kAbort: enter_safe_stop(exec::SafeStopReason::kCommanded); return Status::kOk;
+    case CommandKind::kCount: break;
+  }
+  return Status::kInvalidInput;
 }
 
 template <class Board, typename S>
@@ -289,6 +323,28 @@ Status Controller<Board, S>::publish(const exec::FrameContext& ctx) {
         r.hand_pos[h][i] = carry_.hand_position(h)(i);
       }
   }
+  r.n_joints = frame_.n_joints <= hal::kMaxJoints ? frame_.n_joints : hal::kMaxJoints;
+  for (int j = 0; j < r.n_joints; ++j) {
+    r.q[j] = frame_.joints[j].q;
+    r.qdot[j] = frame_.joints[j].qdot;
+    r.tau[j] = frame_.joints[j].tau_valid ? frame_.joints[j].tau : 0.0;
+  }
+  for (int k = 0; k < hal::kNumForceSensors; ++k)
+    for (int i = 0; i < 6; ++i) r.wrench[k][i] = frame_.ft[k].wrench[i];
+  for (int i = 0; i < 3; ++i) {
+    r.imu_gyro[i] = frame_.imu.gyro[i];
+    r.imu_accel[i] = frame_.imu.accel[i];
+  }
+  if (phase_ == Phase::kActive || phase_ == Phase::kSafeStop) {
+    const auto& w = tick_.controller().output();
+    for (int i = 0; i < 3; ++i) r.base_pos[i] = static_cast<double>(w.q(i));
+    for (int i = 0; i < 4; ++i) r.base_quat[i] = static_cast<double>(w.q(3 + i));
+    for (int i = 0; i < 6; ++i) r.base_twist[i] = static_cast<double>(w.v(i));
+  }
+  r.command_sequence = last_command_.sequence;
+  r.command_kind = static_cast<std::uint8_t>(last_command_.kind);
+  r.command_status = static_cast<std::uint8_t>(command_status_);
+  r.commands_applied = commands_applied_;
   if (!ok(ring_.push(r))) ++telemetry_dropped_;
   return Status::kOk;
 }

@@ -4,6 +4,7 @@
 // size, world frame of the firmware (its odometry frame: origin between the feet at start-up).
 #include <cstdint>
 
+#include "boards/hal/frames.hpp"
 #include "fw/core/spsc_ring.hpp"
 
 namespace cocarry::app {
@@ -62,6 +63,24 @@ struct TelemetryRecord {
   double hand_pos[2][3] = {{0, 0, 0}, {0, 0, 0}};     ///< [m] grasp frames (model state) [right, left]
   double anchor_target[3] = {0, 0, 0};  ///< [m] the WBC's object set point (anchor hand, lift / place)
   double object_est[3] = {0, 0, 0};     ///< [m] the object position the FSM reads (perceived / from the hands)
+  // Robot state: this tick's board samples (model order, hal::ForceSensor order, IMU frame; an
+  // unvalidated sample as the board gave it, counted in input_faults) and the base of the
+  // whole-body model state (zero before kActive).
+  std::uint16_t n_joints = 0;
+  double q[hal::kMaxJoints] = {};      ///< [rad] encoders
+  double qdot[hal::kMaxJoints] = {};   ///< [rad/s]
+  double tau[hal::kMaxJoints] = {};    ///< [N m] measured (0 where the board has no torque)
+  double wrench[hal::kNumForceSensors][6] = {};  ///< [N; N m] sensor frame, on the robot
+  double imu_gyro[3] = {0, 0, 0};      ///< [rad/s]
+  double imu_accel[3] = {0, 0, 0};     ///< [m/s^2] specific force
+  double base_pos[3] = {0, 0, 0};      ///< [m] world
+  double base_quat[4] = {0, 0, 0, 1};  ///< x y z w (world_R_base)
+  double base_twist[6] = {0, 0, 0, 0, 0, 0};  ///< [m/s; rad/s] base frame
+  // Commands (fw/app/command.hpp): the last one applied at the start of a tick.
+  std::uint64_t command_sequence = 0;  ///< 0: none yet
+  std::uint8_t command_kind = 0;       ///< app::CommandKind
+  std::uint8_t command_status = 0;     ///< cocarry::Status of applying it (kNotReady: refused in this state)
+  std::uint32_t commands_applied = 0;  ///< records taken from the command ring
 };
 
 inline constexpr std::uint32_t kTelemetryCapacity = 256;  ///< 1.28 s of ticks

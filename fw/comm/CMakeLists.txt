@@ -1,0 +1,18 @@
+# fw/comm: the Cyclone DDS bridge (host and Linux boards; never bare metal). The only code that
+# sees DDS: types generated from idl/ at build time, the bridge thread, the domain configuration.
+if(NOT COCARRY_BUILD_COMM OR NOT COCARRY_IS_NOT_BARE_METAL OR NOT TARGET cocarry_app)
+  return()
+endif()
+find_package(CycloneDDS QUIET)
+if(NOT CycloneDDS_FOUND)
+  message(WARNING "fw/comm is not built: Cyclone DDS (cyclonedds-dev) not found")
+  return()
+endif()
+
+# The generated C: final extensibility (the default of idlc 0.10, made explicit).
+idlc_generate(TARGET cocarry_comm_idl FILES idl/cocarry.idl idl/ros2_twins.idl DEFAULT_EXTENSIBILITY final)
+
+cocarry_host_library(cocarry_comm
+  SOURCES domain.cpp topics.cpp events.cpp command_check.cpp convert.cpp bridge.cpp
+  DEPS cocarry_app cocarry_comm_idl CycloneDDS::ddsc Threads::Threads)
+target_compile_options(cocarry_comm PRIVATE -Wshadow -Wconversion -Werror)
