@@ -13,3 +13,20 @@ if(TARGET test_comm_rt_separation)
   target_link_options(test_comm_rt_separation PRIVATE
     -Wl,--wrap=dds_write,--wrap=dds_take,--wrap=dds_return_loan,--wrap=dds_waitset_wait)
 endif()
+
+# ROS 2 twins: the subscriber knows only types written from the ROS 2 messages (ros2_msgs.idl)
+# and does not link fw/comm; the bridge runs in a helper process.
+find_package(CycloneDDS REQUIRED)  # imported targets are per directory
+if(COCARRY_BUILD_TESTS)
+  add_executable(comm_twin_publisher twin_publisher.cpp)
+  target_link_libraries(comm_twin_publisher PRIVATE cocarry_comm)
+  target_compile_options(comm_twin_publisher PRIVATE -Wall -Wextra)
+  idlc_generate(TARGET comm_test_ros2_msgs FILES ros2_msgs.idl DEFAULT_EXTENSIBILITY final)
+  add_executable(test_comm_ros2_twin test_ros2_twin.cpp)
+  target_link_libraries(test_comm_ros2_twin PRIVATE cocarry_build_flags comm_test_ros2_msgs CycloneDDS::ddsc GTest::gtest_main)
+  target_compile_options(test_comm_ros2_twin PRIVATE -Wall -Wextra)
+  target_compile_definitions(test_comm_ros2_twin PRIVATE COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>")
+  add_dependencies(test_comm_ros2_twin comm_twin_publisher)
+  add_test(NAME test_comm_ros2_twin COMMAND test_comm_ros2_twin --gtest_color=no)
+  set_tests_properties(test_comm_ros2_twin PROPERTIES TIMEOUT 60 LABELS "comm;host;${COCARRY_TARGET}")
+endif()
