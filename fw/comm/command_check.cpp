@@ -41,9 +41,9 @@ CheckResult CommandCheck::check(const cocarry_comm_Command& c, std::int64_t now_
     }
     const Status s = limits_.check(r.mode);
     if (s == Status::kOutOfRange) {
-      return refuse(Reject::kOutOfRange, "|v| <= " + num(limits_.max_speed) + " m/s, |yaw rate| <= " +
-                                             num(limits_.max_yaw_rate) + " rad/s; got vx " + num(c.vx) + " vy " +
-                                             num(c.vy) + " yaw_rate " + num(c.yaw_rate));
+      return refuse(Reject::kOutOfRange, "vx " + num(c.vx) + " vy " + num(c.vy) + " yaw_rate " + num(c.yaw_rate) +
+                                             " (limits " + num(limits_.max_speed) + " m/s, " +
+                                             num(limits_.max_yaw_rate) + " rad/s)");
     }
     if (!ok(s)) return refuse(Reject::kInvalid, "a velocity is for the leader only");
   } else if (r.kind == app::CommandKind::kRole) {

@@ -30,3 +30,10 @@ if(COCARRY_BUILD_TESTS)
   add_test(NAME test_comm_ros2_twin COMMAND test_comm_ros2_twin --gtest_color=no)
   set_tests_properties(test_comm_ros2_twin PROPERTIES TIMEOUT 60 LABELS "comm;host;${COCARRY_TARGET}")
 endif()
+
+if(TARGET cocarry-ctl AND TARGET comm_twin_publisher)
+  cocarry_add_test(test_comm_ctl SOURCES test_ctl.cpp DEPS cocarry_comm LABELS "comm;host" TIMEOUT 120)
+  target_compile_definitions(test_comm_ctl PRIVATE COCARRY_CTL="$<TARGET_FILE:cocarry-ctl>"
+    COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>")
+  add_dependencies(test_comm_ctl cocarry-ctl comm_twin_publisher)
+endif()

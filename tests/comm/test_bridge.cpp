@@ -183,7 +183,7 @@ TEST(CommBridge, CommandsAreValidatedAndRejectionsExplained) {
   } want[] = {
       {1, EventKind::kCommandAccepted, Reject::kNone, "mode"},
       {2, EventKind::kCommandRejected, Reject::kNotFinite, "not_finite: vx 0 vy nan"},
-      {3, EventKind::kCommandRejected, Reject::kOutOfRange, "out_of_range: |v| <= 0.3 m/s"},
+      {3, EventKind::kCommandRejected, Reject::kOutOfRange, "out_of_range: vx 1 vy 0 yaw_rate 0 (limits 0.3 m/s, 0.3 rad/s)"},
       {4, EventKind::kCommandRejected, Reject::kUnknownKind, "unknown_kind: kind 99"},
       {1, EventKind::kCommandRejected, Reject::kWrongSequence, "wrong_sequence: seq 1 after 1"},
       {5, EventKind::kCommandAccepted, Reject::kNone, "start"},

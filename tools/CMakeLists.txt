@@ -1,0 +1,2 @@
+# Operator and SIL tools (each folder decides whether it builds for this target).
+add_subdirectory(ctl)
