@@ -1,2 +1,3 @@
 # Operator and SIL tools (each folder decides whether it builds for this target).
 add_subdirectory(ctl)
+add_subdirectory(sil)

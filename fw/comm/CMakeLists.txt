@@ -16,3 +16,9 @@ cocarry_host_library(cocarry_comm
   SOURCES domain.cpp topics.cpp events.cpp command_check.cpp convert.cpp bridge.cpp
   DEPS cocarry_app cocarry_comm_idl CycloneDDS::ddsc Threads::Threads)
 target_compile_options(cocarry_comm PRIVATE -Wshadow -Wconversion -Werror)
+
+# The SIL board's bus over DDS (cocarry-plant / cocarry-fw): the SIL board's datagram reader
+# (boards/sil, configured after fw/: linked by name; it builds wherever fw/comm does).
+idlc_generate(TARGET cocarry_comm_sil_idl FILES idl/sil.idl DEFAULT_EXTENSIBILITY final)
+cocarry_host_library(cocarry_comm_sil SOURCES sil_link.cpp DEPS cocarry_comm cocarry_comm_sil_idl cocarry_sil_udp)
+target_compile_options(cocarry_comm_sil PRIVATE -Wshadow -Wconversion -Werror)

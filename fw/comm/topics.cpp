@@ -12,6 +12,8 @@ const char* topic_name(Topic t) {
     case Topic::kJointStates: return "rt/joint_states";
     case Topic::kOdometry: return "rt/odom";
     case Topic::kWrench: return "rt/wrench";
+    case Topic::kSilToPlant: return "cocarry/sil/to_plant";
+    case Topic::kSilToController: return "cocarry/sil/to_controller";
   }
   return "";
 }
@@ -59,6 +61,12 @@ dds_qos_t* topic_qos(Topic t) {
       // ROS 2's default profile (reliable, keep last 10): default ROS 2 subscribers match.
       dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
       dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 10);
+      break;
+    case Topic::kSilToPlant:
+    case Topic::kSilToController:
+      // Lockstep: every cycle's frames must arrive, in order; at most one cycle is in flight.
+      dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
       break;
   }
   return q;

@@ -13,6 +13,8 @@ enum class Topic {
   kJointStates,      ///< rt/joint_states           sensor_msgs/JointState    ROS 2 twin, 50 Hz
   kOdometry,         ///< rt/odom                   nav_msgs/Odometry         ROS 2 twin, 50 Hz
   kWrench,           ///< rt/wrench/<sensor> x 4    geometry_msgs/WrenchStamped ROS 2 twin, 50 Hz
+  kSilToPlant,       ///< cocarry/sil/to_plant      BusCycle         SIL in two processes, 200 Hz lockstep
+  kSilToController,  ///< cocarry/sil/to_controller BusCycle
 };
 
 const char* topic_name(Topic t);

@@ -37,3 +37,10 @@ if(TARGET cocarry-ctl AND TARGET comm_twin_publisher)
     COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>")
   add_dependencies(test_comm_ctl cocarry-ctl comm_twin_publisher)
 endif()
+
+if(TARGET cocarry-plant AND TARGET cocarry-fw)
+  cocarry_add_test(test_comm_sil_dds SOURCES test_sil_dds.cpp DEPS cocarry_silrun cocarry_comm LABELS "comm;host;slow" TIMEOUT 300)
+  target_compile_definitions(test_comm_sil_dds PRIVATE COCARRY_PLANT="$<TARGET_FILE:cocarry-plant>"
+    COCARRY_FW="$<TARGET_FILE:cocarry-fw>")
+  add_dependencies(test_comm_sil_dds cocarry-plant cocarry-fw)
+endif()

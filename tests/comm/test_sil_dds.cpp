@@ -1,0 +1,167 @@
+// SIL in two processes over DDS (cocarry-plant + cocarry-fw, lockstep on loopback) repeats the
+// in-process run (the same plant and firmware over sil::LockstepLink): every tick's telemetry
+// (phase, tick status, estimated CoM, measured ZMP, QP iterations, 32 encoders) and the plant's
+// final CoM agree within 1e-9 (the same computation on the same bytes: the transport is the
+// only difference). 3 s: the 1 s ramp, then 2 s standing under the whole-body controller.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "boards/sil/lockstep_link.hpp"
+#include "sim/runner/firmware_loop.hpp"
+#include "tests/comm/dds_test_env.hpp"
+#include "tools/sil/standing_plant.hpp"
+#include "tools/sil/telemetry_csv.hpp"
+
+extern char** environ;
+
+using namespace cocarry;
+
+namespace {
+
+constexpr long kTicks = 600;
+constexpr double kTolerance = 1e-9;
+
+std::vector<std::vector<double>> read_csv(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);  // header
+  while (std::getline(f, line)) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+struct Reference {
+  sil::LockstepLink link;
+  std::unique_ptr<silrun::StandingPlant> plant;
+  std::unique_ptr<sil::PlantPort> port;
+  static void step(void* self) {
+    auto* r = static_cast<Reference*>(self);
+    r->plant->frame(*r->port);
+  }
+};
+
+/// The text from a key's value on ("com": [x, y, z] -> "[x, y, z]}...").
+std::string json_value(const std::string& s, const std::string& key) {
+  const std::size_t k = s.find("\"" + key + "\": ");
+  return k == std::string::npos ? "" : s.substr(k + key.size() + 4);
+}
+
+}  // namespace
+
+TEST(CommSilDds, TwoProcessRunMatchesTheInProcessRun) {
+  const std::string dir = ::testing::TempDir();
+  const std::string ref_csv = dir + "/sil_ref.csv", dds_csv = dir + "/sil_dds.csv", plant_out = dir + "/sil_plant.json";
+  // 1. In-process reference.
+  auto ref = std::make_unique<Reference>();
+  std::string error;
+  ref->plant = silrun::StandingPlant::create(error);
+  ASSERT_TRUE(ref->plant) << error;
+  ref->port = std::make_unique<sil::PlantPort>(ref->link.plant_end());
+  ref->link.set_plant_step(&Reference::step, ref.get());
+  auto board = std::make_unique<sil::SilBoard>(ref->link.controller_end());
+  auto fw = sim::FirmwareLoop::create(*board, app::ModeCommand{}, 1.0, {}, [](app::AppSettings<double>&) {}, error);
+  ASSERT_TRUE(fw) << error;
+  std::FILE* f = std::fopen(ref_csv.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  silrun::write_csv_header(f);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<double> tick_us;
+  for (long k = 0; k < kTicks; ++k) {
+    const auto a0 = std::chrono::steady_clock::now();
+    ASSERT_EQ(fw->step(0.005 * static_cast<double>(k)).status, Status::kOk);
+    tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a0).count());
+    app::TelemetryRecord r;
+    while (ok(fw->app().telemetry().pop(r))) silrun::write_csv_row(f, r);
+  }
+  const double ref_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fclose(f);
+  const Eigen::Vector3d ref_com = ref->plant->plant().com();
+  EXPECT_EQ(fw->app().phase(), app::Phase::kActive);
+  fw.reset();
+  ref.reset();
+
+  // 2. The same over DDS, two processes.
+  const comm::DomainConfig cfg = cocarry::testing::test_domain();
+  setenv("COCARRY_DDS_DOMAIN", std::to_string(cfg.domain).c_str(), 1);
+  pid_t plant = -1, firmware = -1;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, plant_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string secs = std::to_string(0.005 * kTicks);
+  char p0[] = "cocarry-plant", s_flag[] = "--seconds";
+  char* pargv[] = {p0, s_flag, secs.data(), nullptr};
+  ASSERT_EQ(posix_spawn(&plant, COCARRY_PLANT, &fa, nullptr, pargv, environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  char f0[] = "cocarry-fw", ramp[] = "--ramp", one[] = "1.0", out[] = "--out";
+  std::string csv = dds_csv;
+  char* fargv[] = {f0, s_flag, secs.data(), ramp, one, out, csv.data(), nullptr};
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::string fw_out = dir + "/sil_fw.json";
+  posix_spawn_file_actions_t fb;
+  posix_spawn_file_actions_init(&fb);
+  posix_spawn_file_actions_addopen(&fb, 1, fw_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_EQ(posix_spawn(&firmware, COCARRY_FW, &fb, nullptr, fargv, environ), 0);
+  posix_spawn_file_actions_destroy(&fb);
+  int st_fw = 0, st_plant = 0;
+  waitpid(firmware, &st_fw, 0);
+  const double dds_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  waitpid(plant, &st_plant, 0);
+  ASSERT_TRUE(WIFEXITED(st_fw) && WEXITSTATUS(st_fw) == 0) << "cocarry-fw status " << st_fw;
+  ASSERT_TRUE(WIFEXITED(st_plant) && WEXITSTATUS(st_plant) == 0) << "cocarry-plant status " << st_plant;
+
+  // 3. Compare.
+  const auto a = read_csv(ref_csv), b = read_csv(dds_csv);
+  ASSERT_EQ(a.size(), static_cast<std::size_t>(kTicks));
+  ASSERT_EQ(b.size(), a.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size()) << "tick " << i;
+    for (std::size_t c = 0; c < a[i].size(); ++c) {
+      const double d = std::abs(a[i][c] - b[i][c]);
+      worst = std::max(worst, d);
+      ASSERT_LE(d, kTolerance) << "tick " << i << " column " << c;
+    }
+  }
+  EXPECT_EQ(a.back()[1], static_cast<double>(app::Phase::kActive));
+  std::ifstream pj(plant_out);
+  const std::string plant_json((std::istreambuf_iterator<char>(pj)), std::istreambuf_iterator<char>());
+  const std::string com = json_value(plant_json, "com");
+  double cx = 0, cy = 0, cz = 0;
+  ASSERT_EQ(std::sscanf(com.c_str(), "[%lf, %lf, %lf", &cx, &cy, &cz), 3) << plant_json;
+  EXPECT_NEAR(cx, ref_com.x(), kTolerance);
+  EXPECT_NEAR(cy, ref_com.y(), kTolerance);
+  EXPECT_NEAR(cz, ref_com.z(), kTolerance);
+  // Figures (not asserted): wall time per tick in process and over DDS (the firmware's step,
+  // which waits for the plant's 5 ms), their difference is the lockstep transport's cost.
+  std::sort(tick_us.begin(), tick_us.end());
+  std::ifstream fj(fw_out);
+  const std::string fw_json((std::istreambuf_iterator<char>(fj)), std::istreambuf_iterator<char>());
+  double dds_median = 0, dds_p99 = 0;
+  std::sscanf(json_value(fw_json, "median").c_str(), "%lf", &dds_median);
+  std::sscanf(json_value(fw_json, "p99").c_str(), "%lf", &dds_p99);
+  std::printf("per tick: in process median %.0f us p99 %.0f us; two processes over DDS median %.0f us p99 %.0f us; "
+              "lockstep overhead (median) %.0f us per tick. Whole runs %.2f s / %.2f s (start-up included). "
+              "Largest telemetry difference %.3g\n",
+              tick_us[tick_us.size() / 2], tick_us[tick_us.size() * 99 / 100], dds_median, dds_p99,
+              dds_median - tick_us[tick_us.size() / 2], ref_wall, dds_wall, worst);
+}

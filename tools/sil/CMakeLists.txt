@@ -1,0 +1,12 @@
+# cocarry-plant / cocarry-fw: SIL in two processes over DDS (docs/comm.md). Host only (Bullet).
+if(NOT TARGET cocarry_sim_runner OR NOT TARGET cocarry_comm)
+  return()
+endif()
+cocarry_host_library(cocarry_silrun SOURCES standing_plant.cpp DEPS cocarry_sim_runner)
+add_executable(cocarry-plant plant_main.cpp)
+target_link_libraries(cocarry-plant PRIVATE cocarry_silrun cocarry_comm_sil)
+add_executable(cocarry-fw fw_main.cpp)
+target_link_libraries(cocarry-fw PRIVATE cocarry_sim_runner cocarry_comm_sil)
+foreach(t cocarry-plant cocarry-fw)
+  target_compile_options(${t} PRIVATE -Wall -Wextra -Werror)
+endforeach()

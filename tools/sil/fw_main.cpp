@@ -1,0 +1,85 @@
+// cocarry-fw: the firmware (fw/app on the SIL board, scheduled by the executive) of a two-process
+// SIL run; the plant is cocarry-plant, the bus frames travel over DDS in lockstep. Writes the
+// telemetry per tick (--out CSV) or publishes it (--bridge: the fw/comm bridge, cocarry-ctl
+// sees the robot), and prints the wall time per tick.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "fw/comm/bridge.hpp"
+#include "fw/comm/sil_link.hpp"
+#include "sim/runner/firmware_loop.hpp"
+#include "tools/sil/options.hpp"
+#include "tools/sil/telemetry_csv.hpp"
+
+using namespace cocarry;
+
+int main(int argc, char** argv) {
+  silrun::Options o;
+  std::string error;
+  if (!silrun::parse_options(argc, argv, true, o, error) || (o.bridge && !o.out.empty())) {
+    if (error.empty()) error = "--out and --bridge both read the telemetry ring: choose one";
+    std::fprintf(stderr, "cocarry-fw: %s\nusage: cocarry-fw [--domain N] [--interface I] [--peer A]... [--seconds S] "
+                         "[--ramp S] [--out FILE.csv | --bridge] [--peer-timeout S]\n", error.c_str());
+    return 2;
+  }
+  std::FILE* csv = nullptr;
+  if (!o.out.empty() && (csv = std::fopen(o.out.c_str(), "w")) == nullptr) {
+    return std::fprintf(stderr, "cocarry-fw: cannot write %s\n", o.out.c_str()), 3;
+  }
+  // The firmware is initialised (model, solvers: not real-time) before the plant is waited for:
+  // the plant's first frame then gets its answer at once.
+  auto port = std::make_unique<comm::DdsBusPort>();
+  auto board = std::make_unique<sil::SilBoard>(*port);
+  std::unique_ptr<sim::FirmwareLoop> fw =
+      sim::FirmwareLoop::create(*board, app::ModeCommand{}, o.ramp, {}, [](app::AppSettings<double>&) {}, error);
+  if (!fw) return std::fprintf(stderr, "cocarry-fw: %s\n", error.c_str()), 1;
+  if (!ok(port->open(o.domain, hal::Nanoseconds(2'000'000'000), hal::Nanoseconds(static_cast<std::int64_t>(o.peer_timeout * 1e9)), &error))) {
+    return std::fprintf(stderr, "cocarry-fw: %s\n", error.c_str()), 3;
+  }
+  static app::TimingRing timing;
+  std::unique_ptr<comm::Bridge> bridge;
+  if (o.bridge) {
+    comm::BridgeSettings bs;
+    bs.limits = fw->app().settings().mode_limits;
+    bridge = std::make_unique<comm::Bridge>(fw->app().telemetry(), fw->app().commands(), &timing, bs);
+    if (!ok(bridge->open(o.domain, &error)) || !ok(bridge->start())) return std::fprintf(stderr, "cocarry-fw: %s\n", error.c_str()), 3;
+  }
+  if (csv != nullptr) silrun::write_csv_header(csv);
+  const long ticks = static_cast<long>(o.seconds / 0.005 + 0.5);
+  std::vector<double> wall_us;
+  wall_us.reserve(static_cast<std::size_t>(ticks));
+  long done = 0;
+  int rc = 0;
+  for (; done < ticks; ++done) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const exec::FrameOutcome out = fw->step(0.005 * static_cast<double>(done));
+    wall_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    if (out.status != Status::kOk || port->cycle() != static_cast<std::uint64_t>(done + 1)) {
+      std::fprintf(stderr, "cocarry-fw: frame %ld: %s (plant cycle %llu)\n", done, to_string(out.status),
+                   static_cast<unsigned long long>(port->cycle()));
+      rc = 4;
+      break;
+    }
+    if (csv != nullptr) {
+      app::TelemetryRecord r;
+      while (ok(fw->app().telemetry().pop(r))) silrun::write_csv_row(csv, r);
+    }
+    if (bridge && done % 200 == 199) (void)timing.push(app::timing_of(fw->executive(), static_cast<std::uint64_t>(done)));
+  }
+  // The last commands answer the plant's last frame (it waits for them before it stops).
+  hal::Nanoseconds start{};
+  std::uint32_t missed = 0;
+  (void)port->wait_next_frame(start, missed);
+  if (bridge) bridge->stop();
+  if (csv != nullptr) std::fclose(csv);
+  std::sort(wall_us.begin(), wall_us.end());
+  const auto q = [&](double p) { return wall_us.empty() ? 0.0 : wall_us[std::min(wall_us.size() - 1, static_cast<std::size_t>(p * double(wall_us.size())))]; };
+  std::printf("{\"ticks\": %ld, \"phase\": \"%s\", \"wall_us_per_tick\": {\"median\": %.1f, \"p99\": %.1f, \"max\": %.1f}, "
+              "\"missed_frames\": %u}\n",
+              done, app::to_string(fw->app().phase()), q(0.5), q(0.99), wall_us.empty() ? 0.0 : wall_us.back(),
+              board->missed_frames());
+  return rc;
+}
