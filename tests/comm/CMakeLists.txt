@@ -44,3 +44,10 @@ if(TARGET cocarry-plant AND TARGET cocarry-fw)
     COCARRY_FW="$<TARGET_FILE:cocarry-fw>")
   add_dependencies(test_comm_sil_dds cocarry-plant cocarry-fw)
 endif()
+
+# A figure, not a test: telemetry latency from the ring to a subscriber in another process.
+if(COCARRY_BUILD_BENCHMARKS)
+  add_executable(comm_latency_bench bench_telemetry_latency.cpp)
+  target_link_libraries(comm_latency_bench PRIVATE cocarry_comm)
+  target_compile_options(comm_latency_bench PRIVATE -Wall -Wextra)
+endif()

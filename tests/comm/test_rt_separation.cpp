@@ -189,3 +189,59 @@ TEST(CommRealTime, TickMakesNoDdsCallAndNoAllocationWhileTheBridgeRuns) {
   EXPECT_GT(st.published, 400u);
   dds_delete(pp);
 }
+
+namespace {
+App g_app2;
+EchoBoard g_board2;
+}  // namespace
+
+TEST(CommRealTime, CommandsApplyThroughTheControllersEntryPoints) {
+  // Pushed straight into the command ring (no bridge): what the tick does with each kind.
+  ASSERT_EQ(g_app2.init(g_board2), Status::kOk);
+  ASSERT_FALSE(g_app2.carry().enabled());  // default settings: scripted modes, no carrying FSM
+  std::uint64_t t = 0;
+  const auto apply = [&](app::CommandRecord c) {
+    EXPECT_EQ(g_app2.commands().push(c), Status::kOk);
+    tick(g_app2, t++);
+    return g_app2.last_record();
+  };
+  app::CommandRecord c;
+  c.sequence = 1;
+  c.kind = app::CommandKind::kStart;  // needs the carrying FSM
+  app::TelemetryRecord r = apply(c);
+  EXPECT_EQ(r.command_sequence, 1u);
+  EXPECT_EQ(r.command_status, static_cast<std::uint8_t>(Status::kNotReady));
+  EXPECT_EQ(r.commands_applied, 1u);
+  c = app::CommandRecord{};
+  c.sequence = 2;
+  c.kind = app::CommandKind::kRole;
+  c.role = static_cast<app::CommandRole>(7);  // the bridge refuses it; the tick does too
+  EXPECT_EQ(apply(c).command_status, static_cast<std::uint8_t>(Status::kInvalidInput));
+  c = app::CommandRecord{};
+  c.sequence = 3;
+  c.kind = app::CommandKind::kMode;
+  c.mode = app::ModeCommand{app::Behaviour::kLead, false, 0.2, 0.0, 0.1};
+  r = apply(c);
+  EXPECT_EQ(r.command_status, static_cast<std::uint8_t>(Status::kOk));
+  EXPECT_TRUE(g_app2.mode_pending());  // applied in the first double-support tick, as any request
+  c.sequence = 4;
+  c.mode.vx = 0.5;  // above ModeLimits: request_mode refuses it, the current mode stays
+  const std::uint32_t refused = g_app2.rejected_requests();
+  EXPECT_EQ(apply(c).command_status, static_cast<std::uint8_t>(Status::kOutOfRange));
+  EXPECT_EQ(g_app2.rejected_requests(), refused + 1);
+  // Two in one tick: both applied, in order, the last one reported.
+  app::CommandRecord s;
+  s.sequence = 5;
+  s.kind = app::CommandKind::kStop;
+  ASSERT_EQ(g_app2.commands().push(s), Status::kOk);
+  s.sequence = 6;
+  s.kind = app::CommandKind::kAbort;
+  ASSERT_EQ(g_app2.commands().push(s), Status::kOk);
+  tick(g_app2, t++);
+  r = g_app2.last_record();
+  EXPECT_EQ(r.commands_applied, 6u);
+  EXPECT_EQ(r.command_sequence, 6u);
+  EXPECT_EQ(r.command_kind, static_cast<std::uint8_t>(app::CommandKind::kAbort));
+  EXPECT_EQ(g_app2.phase(), app::Phase::kSafeStop);
+  EXPECT_EQ(g_app2.safe_stop_reason(), exec::SafeStopReason::kCommanded);
+}
