@@ -46,3 +46,6 @@ target_compile_options(cocarry-sil PRIVATE -Wall -Wextra)
 # The allocation interposer counts heap use inside the firmware's tasks (summary.json).
 target_link_libraries(cocarry-sil PRIVATE cocarry_sim_runner cocarry_alloc_guard)
 
+
+# cocarry-plant / cocarry-fw (dds/): this SIL in two processes over fw/comm's DDS bus link.
+add_subdirectory(dds)

@@ -22,3 +22,6 @@ target_compile_options(cocarry_comm PRIVATE -Wshadow -Wconversion -Werror)
 idlc_generate(TARGET cocarry_comm_sil_idl FILES idl/sil.idl DEFAULT_EXTENSIBILITY final)
 cocarry_host_library(cocarry_comm_sil SOURCES sil_link.cpp DEPS cocarry_comm cocarry_comm_sil_idl cocarry_sil_udp)
 target_compile_options(cocarry_comm_sil PRIVATE -Wshadow -Wconversion -Werror)
+
+# cocarry-ctl (ctl/): the operator tool over the bridge's topics.
+add_subdirectory(ctl)

@@ -23,8 +23,8 @@
 #include "boards/sil/lockstep_link.hpp"
 #include "sim/runner/firmware_loop.hpp"
 #include "tests/comm/dds_test_env.hpp"
-#include "tools/sil/standing_plant.hpp"
-#include "tools/sil/telemetry_csv.hpp"
+#include "sim/dds/standing_plant.hpp"
+#include "sim/dds/telemetry_csv.hpp"
 
 extern char** environ;
 

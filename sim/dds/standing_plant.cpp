@@ -1,4 +1,4 @@
-#include "tools/sil/standing_plant.hpp"
+#include "sim/dds/standing_plant.hpp"
 
 #include "boards/sil/jvrc1_table.hpp"
 #include "fw/model/robot.hpp"

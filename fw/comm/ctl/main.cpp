@@ -12,7 +12,7 @@
 #include "fw/app/telemetry.hpp"
 #include "fw/comm/events.hpp"
 #include "fw/comm/topics.hpp"
-#include "tools/ctl/args.hpp"
+#include "fw/comm/ctl/args.hpp"
 
 using namespace cocarry;
 using Clock = std::chrono::steady_clock;

@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "fw/comm/sil_link.hpp"
-#include "tools/sil/options.hpp"
-#include "tools/sil/standing_plant.hpp"
+#include "sim/dds/options.hpp"
+#include "sim/dds/standing_plant.hpp"
 
 using namespace cocarry;
 

@@ -11,8 +11,8 @@
 #include "fw/comm/bridge.hpp"
 #include "fw/comm/sil_link.hpp"
 #include "sim/runner/firmware_loop.hpp"
-#include "tools/sil/options.hpp"
-#include "tools/sil/telemetry_csv.hpp"
+#include "sim/dds/options.hpp"
+#include "sim/dds/telemetry_csv.hpp"
 
 using namespace cocarry;
 

@@ -1,4 +1,4 @@
-#include "tools/ctl/args.hpp"
+#include "fw/comm/ctl/args.hpp"
 
 #include <cstdlib>
 
