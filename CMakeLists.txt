@@ -35,8 +35,8 @@ endif()
 
 # Order matters where a folder tests for another's target (if(TARGET ...)): the model compiler
 # before the generated model, the QP solver before fw/wbc and fw/wpg, the firmware before the host
-# CLIs that wrap it (toolchain/cli).
-foreach(dir toolchain solvers fw toolchain/cli boards sim tests)
+# CLIs that wrap it (toolchain/cli), the SIL before the WCET tool that replays its recordings.
+foreach(dir toolchain solvers fw toolchain/cli boards sim toolchain/wcet tests)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

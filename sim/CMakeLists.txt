@@ -30,6 +30,13 @@ cocarry_host_library(cocarry_sim_plant SOURCES
   DEPS PkgConfig::BULLET cocarry_urdf)
 target_compile_definitions(cocarry_sim_plant PUBLIC COCARRY_JVRC1_DIR="${COCARRY_JVRC1_DIR}")
 
+# Recording a firmware run's inputs and replaying them without the plant (no Bullet: the WCET
+# tool links only this and the firmware).
+cocarry_host_library(cocarry_sil_record SOURCES
+  runner/sil_recorder.cpp
+  runner/sil_replay.cpp
+  DEPS cocarry_sil cocarry_app)
+
 cocarry_host_library(cocarry_sim_runner SOURCES
   runner/scenario.cpp
   runner/runner.cpp
@@ -38,7 +45,7 @@ cocarry_host_library(cocarry_sim_runner SOURCES
   runner/firmware_loop.cpp
   runner/support_polygon.cpp
   runner/firmware_metrics.cpp
-  DEPS cocarry_sim_plant cocarry_sil cocarry_app cocarry_hostio yaml-cpp)
+  DEPS cocarry_sim_plant cocarry_sil cocarry_app cocarry_sil_record cocarry_hostio yaml-cpp)
 target_compile_definitions(cocarry_sim_runner PUBLIC COCARRY_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 add_executable(cocarry-sil cli/cocarry_sil_main.cpp)

@@ -1,5 +1,5 @@
 // cocarry-sil: runs a SIL scenario against the Bullet plant.
-//   cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S]
+//   cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE]
 // writes DIR/log.csv (one row per logged 5 ms tick) and DIR/summary.json.
 // Exit status (docs/sim.md "Exit status"): 0 ok, 1 the robot fell, 2 bad usage / scenario / robot,
 // 3 cannot write the output, 4 stopped by the tip-over guard, 5 firmware safe stop,
@@ -18,12 +18,13 @@ constexpr int kExitOk = 0, kExitFell = 1, kExitUsage = 2, kExitOutput = 3, kExit
               kExitDiverged = 6, kExitDegraded = 7;
 
 void print_usage(std::ostream& o) {
-  o << "usage: cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S]\n"
+  o << "usage: cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE]\n"
        "  SCENARIO.yaml  a scenario file (see sim/scenarios/, docs/sim.md)\n"
        "  --out DIR      output folder (created; must be writable): log.csv, summary.json\n"
        "  --realtime     free-running: pace the simulation to the wall clock\n"
        "  --quiet        no progress output\n"
        "  --duration S   override the scenario's duration [s], a number in (0, 3600]\n"
+       "  --record FILE  firmware runs: record the firmware's inputs of every tick (replay: cocarry-wcet)\n"
        "exit status: 0 ok, 1 the robot fell, 2 bad usage, scenario or robot, 3 cannot write output,\n"
        "             4 stopped by the tip-over guard (the robot was being dragged over: summary.json stop_reason),\n"
        "             5 the firmware entered its safe stop (summary.json firmware.safe_stop_reason),\n"
@@ -53,13 +54,16 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   if (command != "run") return usage_error("unknown command '" + command + "' (expected run)");
-  std::string scenario_path, out_dir, a;
+  std::string scenario_path, out_dir, record_path, a;
   bool realtime = false, quiet = false;
   double duration = -1;
   while (o.next(a)) {
     if (a == "--out") {
       if (!o.value(a, out_dir)) return usage_error(o.error());
       if (out_dir.empty()) return usage_error("--out: empty folder name");
+    } else if (a == "--record") {
+      if (!o.value(a, record_path)) return usage_error(o.error());
+      if (record_path.empty()) return usage_error("--record: empty file name");
     } else if (a == "--realtime") {
       realtime = true;
     } else if (a == "--quiet") {
@@ -99,11 +103,19 @@ int main(int argc, char** argv) {
     std::cerr << "cocarry-sil: " << error << "\n";
     return kExitUsage;
   }
+  if (!record_path.empty() && !runner->record_to(record_path, error)) {
+    std::cerr << "cocarry-sil: " << error << "\n";
+    return runner->firmware() ? kExitOutput : kExitUsage;
+  }
   RunOptions opt;
   opt.realtime = realtime;
   opt.progress = quiet ? nullptr : &std::cerr;
   RunLog log;
   const RunSummary s = runner->run(opt, &log);
+  if (!runner->finish_recording(error)) {
+    std::cerr << "cocarry-sil: " << error << "\n";
+    return kExitOutput;
+  }
   const std::string csv = out_dir + "/log.csv", json = out_dir + "/summary.json";
   if (!log.write_csv(csv)) {
     std::cerr << "cocarry-sil: cannot write " << csv << "\n";

@@ -199,6 +199,7 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
       if (!std::isnan(tu.posture_stiffness)) s.tick.wbc.posture.stiffness = tu.posture_stiffness;
       if (!std::isnan(tu.follower_damping)) s.wpg.imp_damping[0] = s.wpg.imp_damping[1] = tu.follower_damping;
     };
+    r->mode_events_ = events;
     r->firmware_ = FirmwareLoop::create(r->board_, initial, sc.ramp_time, std::move(events), tune, error);
     if (!r->firmware_) return nullptr;
     if (!std::isnan(sc.baseline_t0)) r->metrics_.set_baseline(sc.baseline_t0, sc.baseline_t1);
@@ -605,13 +606,23 @@ void Runner::tick() {
   if (firmware_ && sc_.carry) {
     // Operator commands due, and this frame's perception (the object relative to the robot).
     const double t = plant_->time();
-    while (next_carry_event_ < sc_.carry_events.size() && sc_.carry_events[next_carry_event_].t <= t + 1e-9)
+    if (recorder_) recorder_->tick(t);
+    while (next_carry_event_ < sc_.carry_events.size() && sc_.carry_events[next_carry_event_].t <= t + 1e-9) {
+      if (recorder_) recorder_->carry(sc_.carry_events[next_carry_event_].request);
       firmware_->app().carry_request(sc_.carry_events[next_carry_event_++].request);
-    if (object_) firmware_->app().perceive_object(perceive());
+    }
+    if (object_) {
+      const app::PerceivedObject seen = perceive();
+      if (recorder_) recorder_->perceive(seen);
+      firmware_->app().perceive_object(seen);
+    }
+  } else if (firmware_ && recorder_) {
+    recorder_->tick(plant_->time());
   }
   if (firmware_) {
     // Lockstep: the board's wait steps the plant, then one minor frame of the executive.
-    firmware_->step(plant_->time());
+    const exec::FrameOutcome o = firmware_->step(plant_->time());
+    if (recorder_) recorder_->outcome(o);
     frame_ = firmware_->app().frame();
     return;
   }
@@ -620,6 +631,26 @@ void Runner::tick() {
   cmd_.stamp = frame_.cycle.stamp;
   controller_(frame_, plant_->time(), cmd_);
   board_.write(cmd_);
+}
+
+bool Runner::record_to(const std::string& path, std::string& error) {
+  if (!firmware_) {
+    error = "--record: only a firmware run can be recorded (controller.kind: firmware)";
+    return false;
+  }
+  auto r = std::make_unique<SilRecorder>();
+  if (!r->open(path, firmware_->app().settings(), mode_events_, sc_.name, error)) return false;
+  recorder_ = std::move(r);
+  rec_port_.attach(recorder_.get());
+  return true;
+}
+
+bool Runner::finish_recording(std::string& error) {
+  if (!recorder_) return true;
+  rec_port_.attach(nullptr);
+  const bool ok = recorder_->close(error);
+  recorder_.reset();
+  return ok;
 }
 
 void Runner::log_columns(RunLog& log) const {

@@ -24,6 +24,7 @@
 #include "sim/runner/firmware_metrics.hpp"
 #include "sim/runner/run_log.hpp"
 #include "sim/runner/scenario.hpp"
+#include "sim/runner/sil_recorder.hpp"
 #include "sim/runner/static_compensation.hpp"
 
 namespace cocarry::sim {
@@ -151,9 +152,14 @@ class Runner {
   /// Plant attachment ids of the hand grasps made, in the order of the scenario's hands.
   const std::vector<int>& grasp_ids() const { return grasp_ids_; }
   double time() const { return plant_->time(); }
+  /// Firmware runs: record the firmware's inputs of every tick to `path` (sil_recorder.hpp)
+  /// from now on; the file is completed by run(). false with a message when it cannot be created.
+  bool record_to(const std::string& path, std::string& error);
+  /// Completes the recording (the end mark): false with a message when a write failed.
+  bool finish_recording(std::string& error);
 
  private:
-  Runner() : board_(link_.controller_end()), port_(link_.plant_end()) {}
+  Runner() : rec_port_(link_.controller_end()), board_(rec_port_), port_(link_.plant_end()) {}
   static void plant_step(void* self);
   void plant_frame();
   void before_step();
@@ -199,11 +205,14 @@ class Runner {
   std::vector<int> bus_of_model_;
   Controller controller_;
   std::unique_ptr<FirmwareLoop> firmware_;
+  std::vector<ModeEvent> mode_events_;  ///< the firmware's timed mode requests (recorded in the header)
+  std::unique_ptr<SilRecorder> recorder_;
   FirmwareMetrics metrics_;
   std::unique_ptr<StaticCompensation> compensation_;
   mutable std::vector<double> tau_comp_;
 
   sil::LockstepLink link_;
+  RecordingPort rec_port_;  ///< between the board and the link: logs the bus calls when recording
   sil::SilBoard board_;
   sil::PlantPort port_;
   sil::PlantCommands cmds_;
