@@ -35,7 +35,9 @@ target_compile_definitions(cocarry_sim_plant PUBLIC COCARRY_JVRC1_DIR="${COCARRY
 cocarry_host_library(cocarry_sil_record SOURCES
   runner/sil_recorder.cpp
   runner/sil_replay.cpp
-  DEPS cocarry_sil cocarry_app)
+  runner/timing_stats.cpp
+  runner/machine_info.cpp
+  DEPS cocarry_sil cocarry_app cocarry_hostio)
 
 cocarry_host_library(cocarry_sim_runner SOURCES
   runner/scenario.cpp
@@ -45,7 +47,8 @@ cocarry_host_library(cocarry_sim_runner SOURCES
   runner/firmware_loop.cpp
   runner/support_polygon.cpp
   runner/firmware_metrics.cpp
-  DEPS cocarry_sim_plant cocarry_sil cocarry_app cocarry_sil_record cocarry_hostio yaml-cpp)
+  runner/realtime_firmware.cpp
+  DEPS cocarry_sim_plant cocarry_sil cocarry_app cocarry_sil_record cocarry_exec_realtime cocarry_hostio yaml-cpp)
 target_compile_definitions(cocarry_sim_runner PUBLIC COCARRY_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 add_executable(cocarry-sil cli/cocarry_sil_main.cpp)

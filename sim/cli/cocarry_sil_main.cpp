@@ -1,5 +1,5 @@
 // cocarry-sil: runs a SIL scenario against the Bullet plant.
-//   cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE]
+//   cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE] [--timing]
 // writes DIR/log.csv (one row per logged 5 ms tick) and DIR/summary.json.
 // Exit status (docs/sim.md "Exit status"): 0 ok, 1 the robot fell, 2 bad usage / scenario / robot,
 // 3 cannot write the output, 4 stopped by the tip-over guard, 5 firmware safe stop,
@@ -18,13 +18,15 @@ constexpr int kExitOk = 0, kExitFell = 1, kExitUsage = 2, kExitOutput = 3, kExit
               kExitDiverged = 6, kExitDegraded = 7;
 
 void print_usage(std::ostream& o) {
-  o << "usage: cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE]\n"
+  o << "usage: cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE] [--timing]\n"
        "  SCENARIO.yaml  a scenario file (see sim/scenarios/, docs/sim.md)\n"
        "  --out DIR      output folder (created; must be writable): log.csv, summary.json\n"
        "  --realtime     free-running: pace the simulation to the wall clock\n"
        "  --quiet        no progress output\n"
        "  --duration S   override the scenario's duration [s], a number in (0, 3600]\n"
        "  --record FILE  firmware runs: record the firmware's inputs of every tick (replay: cocarry-wcet)\n"
+       "  --timing       firmware runs: the SIL timing test, the firmware on the executive's real-time\n"
+       "                 driver (SCHED_FIFO, 5 ms grid) against the plant: DIR/timing.json, timing.md\n"
        "exit status: 0 ok, 1 the robot fell, 2 bad usage, scenario or robot, 3 cannot write output,\n"
        "             4 stopped by the tip-over guard (the robot was being dragged over: summary.json stop_reason),\n"
        "             5 the firmware entered its safe stop (summary.json firmware.safe_stop_reason),\n"
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
   }
   if (command != "run") return usage_error("unknown command '" + command + "' (expected run)");
   std::string scenario_path, out_dir, record_path, a;
-  bool realtime = false, quiet = false;
+  bool realtime = false, quiet = false, timing = false;
   double duration = -1;
   while (o.next(a)) {
     if (a == "--out") {
@@ -64,6 +66,8 @@ int main(int argc, char** argv) {
     } else if (a == "--record") {
       if (!o.value(a, record_path)) return usage_error(o.error());
       if (record_path.empty()) return usage_error("--record: empty file name");
+    } else if (a == "--timing") {
+      timing = true;
     } else if (a == "--realtime") {
       realtime = true;
     } else if (a == "--quiet") {
@@ -81,6 +85,8 @@ int main(int argc, char** argv) {
   }
   if (scenario_path.empty()) return usage_error("missing SCENARIO.yaml");
   if (out_dir.empty()) return usage_error("missing --out DIR");
+  // A recording replays on the lockstep time base; the real-time driver's grid is another.
+  if (timing && !record_path.empty()) return usage_error("--record and --timing exclude each other");
 
   Scenario sc;
   std::string error;
@@ -100,6 +106,10 @@ int main(int argc, char** argv) {
   }
   auto runner = Runner::create(sc, error);
   if (!runner) {
+    std::cerr << "cocarry-sil: " << error << "\n";
+    return kExitUsage;
+  }
+  if (timing && !runner->use_realtime_driver(error)) {
     std::cerr << "cocarry-sil: " << error << "\n";
     return kExitUsage;
   }
@@ -130,6 +140,19 @@ int main(int argc, char** argv) {
       std::cerr << "cocarry-sil: cannot write " << json << "\n";
       return kExitOutput;
     }
+  }
+  if (const RealtimeFirmware* rt = runner->realtime_firmware()) {
+    const std::string tj = out_dir + "/timing.json", tm = out_dir + "/timing.md";
+    std::ofstream fj(tj), fm(tm);
+    fj << rt->to_json(sc.name);
+    fm << rt->to_markdown(sc.name);
+    fj.close();
+    fm.close();
+    if (!fj || !fm) {
+      std::cerr << "cocarry-sil: cannot write " << tj << " / " << tm << "\n";
+      return kExitOutput;
+    }
+    std::cerr << "cocarry-sil: wrote " << tj << " and " << tm << "\n";
   }
   if (!quiet) std::cout << text;
   std::cerr << "cocarry-sil: wrote " << csv << " and " << json << "\n";

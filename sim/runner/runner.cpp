@@ -621,7 +621,7 @@ void Runner::tick() {
   }
   if (firmware_) {
     // Lockstep: the board's wait steps the plant, then one minor frame of the executive.
-    const exec::FrameOutcome o = firmware_->step(plant_->time());
+    const exec::FrameOutcome o = realtime_ ? realtime_->step(plant_->time()) : firmware_->step(plant_->time());
     if (recorder_) recorder_->outcome(o);
     frame_ = firmware_->app().frame();
     return;
@@ -642,6 +642,16 @@ bool Runner::record_to(const std::string& path, std::string& error) {
   if (!r->open(path, firmware_->app().settings(), mode_events_, sc_.name, error)) return false;
   recorder_ = std::move(r);
   rec_port_.attach(recorder_.get());
+  return true;
+}
+
+bool Runner::use_realtime_driver(std::string& error) {
+  if (!firmware_) {
+    error = "--timing: only a firmware run has a real-time driver (controller.kind: firmware)";
+    return false;
+  }
+  const auto ticks = static_cast<std::size_t>(std::lround(sc_.duration / kTickSeconds));
+  realtime_ = std::make_unique<RealtimeFirmware>(board_, firmware_->app(), mode_events_, ticks);
   return true;
 }
 
@@ -803,27 +813,36 @@ void Runner::fill_firmware_summary(RunSummary& sum) const {
   sum.allocations_after_init = f.allocations();
   sum.mode_rejections = f.rejected_mode_events() + static_cast<long>(f.app().rejected_requests());
   sum.final_phase = app::to_string(f.app().phase());
-  const exec::Executive<ThreadCpuClock>& e = f.executive();
-  sum.safe_stopped = e.safe_stopped();
-  sum.safe_stop_reason = exec::to_string(e.safe_stop_reason());
-  auto timing = [](const core::PerfCounter& c, unsigned long skipped) {
-    TaskTiming t;
-    t.name = c.name() ? c.name() : "?";
-    t.count = c.count();
-    t.overruns = c.overruns();
-    t.skipped = skipped;
-    t.min_us = 1e-3 * static_cast<double>(c.min().count());
-    t.mean_us = 1e-3 * static_cast<double>(c.mean().count());
-    t.max_us = 1e-3 * static_cast<double>(c.max().count());
-    t.p99_upper_us = 1e-3 * static_cast<double>(c.quantile_upper_bound(0.99).count());
-    t.budget_us = 1e-3 * static_cast<double>(c.budget().count());
-    return t;
+  // The executive that ran the firmware: the lockstep one, or the real-time driver's (--timing).
+  auto fill = [&sum](const auto& e) {
+    sum.safe_stopped = e.safe_stopped();
+    sum.safe_stop_reason = exec::to_string(e.safe_stop_reason());
+    auto timing = [](const core::PerfCounter& c, unsigned long skipped) {
+      TaskTiming t;
+      t.name = c.name() ? c.name() : "?";
+      t.count = c.count();
+      t.overruns = c.overruns();
+      t.skipped = skipped;
+      t.min_us = 1e-3 * static_cast<double>(c.min().count());
+      t.mean_us = 1e-3 * static_cast<double>(c.mean().count());
+      t.max_us = 1e-3 * static_cast<double>(c.max().count());
+      t.p99_upper_us = 1e-3 * static_cast<double>(c.quantile_upper_bound(0.99).count());
+      t.budget_us = 1e-3 * static_cast<double>(c.budget().count());
+      return t;
+    };
+    for (int i = 0; i < exec::kTaskCount; ++i) {
+      const auto id = static_cast<exec::TaskId>(i);
+      sum.tasks.push_back(timing(e.perf(id), e.skipped(id)));
+    }
+    sum.frame = timing(e.frame_perf(), 0);
   };
-  for (int i = 0; i < exec::kTaskCount; ++i) {
-    const auto id = static_cast<exec::TaskId>(i);
-    sum.tasks.push_back(timing(e.perf(id), e.skipped(id)));
+  if (realtime_) {
+    sum.allocations_after_init = -1;  // counted by the lockstep loop's task wrapper only
+    fill(realtime_->executive());
+    sum.mode_rejections += static_cast<long>(realtime_->rejected_mode_events());
+  } else {
+    fill(f.executive());
   }
-  sum.frame = timing(e.frame_perf(), 0);
 }
 
 RunSummary Runner::run(const RunOptions& options, RunLog* log) {
@@ -847,6 +866,14 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
   };
   const double cpu0 = cpu_now();
+  if (realtime_) {
+    std::string error;
+    if (!realtime_->start(error)) {
+      sum.stopped = true;
+      sum.stop_reason = error;
+      return sum;
+    }
+  }
   auto last_progress = 0.0;
   double fell_at = -1;
   for (long k = 0; k < ticks; ++k) {
@@ -901,7 +928,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
       ++window;
     }
     if (log && k % sc_.log_every_ticks == 0) log_row(*log);
-    if (options.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds((k + 1) * hal::count_ns(hal::kFramePeriod)));
+    if (options.realtime && !realtime_) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds((k + 1) * hal::count_ns(hal::kFramePeriod)));
     if (options.progress && t - last_progress >= options.progress_every - 1e-9) {
       last_progress = t;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -912,6 +939,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
       *options.progress << buf << std::flush;
     }
   }
+  if (realtime_) realtime_->stop();
   sum.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   sum.cpu_time = cpu_now() - cpu0;
   sum.duration = p.time();

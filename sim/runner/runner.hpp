@@ -24,6 +24,7 @@
 #include "sim/runner/firmware_metrics.hpp"
 #include "sim/runner/run_log.hpp"
 #include "sim/runner/scenario.hpp"
+#include "sim/runner/realtime_firmware.hpp"
 #include "sim/runner/sil_recorder.hpp"
 #include "sim/runner/static_compensation.hpp"
 
@@ -157,6 +158,10 @@ class Runner {
   bool record_to(const std::string& path, std::string& error);
   /// Completes the recording (the end mark): false with a message when a write failed.
   bool finish_recording(std::string& error);
+  /// Firmware runs: the SIL timing test (realtime_firmware.hpp): run() drives the firmware with
+  /// the executive's real-time driver instead of the lockstep one. false with a message.
+  bool use_realtime_driver(std::string& error);
+  const RealtimeFirmware* realtime_firmware() const { return realtime_.get(); }
 
  private:
   Runner() : rec_port_(link_.controller_end()), board_(rec_port_), port_(link_.plant_end()) {}
@@ -207,6 +212,7 @@ class Runner {
   std::unique_ptr<FirmwareLoop> firmware_;
   std::vector<ModeEvent> mode_events_;  ///< the firmware's timed mode requests (recorded in the header)
   std::unique_ptr<SilRecorder> recorder_;
+  std::unique_ptr<RealtimeFirmware> realtime_;
   FirmwareMetrics metrics_;
   std::unique_ptr<StaticCompensation> compensation_;
   mutable std::vector<double> tau_comp_;

@@ -77,6 +77,15 @@ bool RecordReader::get_frame(std::uint8_t* buf, std::size_t cap, std::size_t& n)
   return true;
 }
 
+bool RecordReader::frame_view(const std::uint8_t*& data, std::size_t& n) {
+  std::uint16_t len = 0;
+  if (!get_value(len) || len > bytes_.size() - pos_) return false;
+  data = bytes_.data() + pos_;
+  n = len;
+  pos_ += len;
+  return true;
+}
+
 void ReplayPort::diverge(const char* what) const {
   if (check_.diverged) return;
   check_.diverged = true;
@@ -88,19 +97,35 @@ void ReplayPort::diverge(const char* what) const {
 }
 
 Status ReplayPort::send(const std::uint8_t* frame, std::size_t n) {
-  std::uint8_t rec[record::kMaxFrameBytes];
+  const std::uint8_t* rec = nullptr;
   std::size_t len = 0;
   std::int32_t s = 0;
-  if (!r_.take(Tag::kSend) || !r_.get_frame(rec, sizeof rec, len) || !r_.get_value(s)) {
+  if (!r_.take(Tag::kSend) || !r_.frame_view(rec, len) || !r_.get_value(s)) {
     diverge("send()");
     return Status::kFault;
   }
-  ++check_.frames_compared;
-  if (len != n || std::memcmp(rec, frame, n) != 0) {
-    ++check_.frame_mismatches;
-    if (check_.first_mismatch_tick < 0) check_.first_mismatch_tick = static_cast<std::int64_t>(tick_);
+  // Copied like a transmit queue; compared after the frame (verify_sent).
+  const std::size_t at = sent_.size();
+  if (at + n <= kSentCapacity && frames_.size() < frames_.capacity()) {
+    sent_.insert(sent_.end(), frame, frame + n);
+    frames_.push_back({at, n, rec, len});
+  } else {
+    ++check_.frames_compared;
+    ++check_.frame_mismatches;  // more than a frame's worth of commands: cannot be the recording's
   }
   return static_cast<Status>(s);
+}
+
+void ReplayPort::verify_sent() {
+  for (const Sent& f : frames_) {
+    ++check_.frames_compared;
+    if (f.length != f.recorded_length || std::memcmp(sent_.data() + f.offset, f.recorded, f.length) != 0) {
+      ++check_.frame_mismatches;
+      if (check_.first_mismatch_tick < 0) check_.first_mismatch_tick = static_cast<std::int64_t>(tick_);
+    }
+  }
+  sent_.clear();
+  frames_.clear();
 }
 
 Status ReplayPort::flush() {
@@ -212,6 +237,7 @@ bool SilReplay::begin_tick() {
 }
 
 bool SilReplay::end_tick(const exec::FrameOutcome& o) {
+  port_.verify_sent();
   ++ticks_;
   std::uint32_t run = 0, skipped = 0, overruns = 0;
   std::uint8_t stop = 0;

@@ -41,6 +41,8 @@ class RecordReader {
     return get(&v, sizeof v);
   }
   bool get_frame(std::uint8_t* buf, std::size_t cap, std::size_t& n);
+  /// The next frame in place (no copy): its bytes stay valid while the reader lives.
+  bool frame_view(const std::uint8_t*& data, std::size_t& n);
   std::size_t offset() const { return pos_; }
   bool at_eof() const { return pos_ >= bytes_.size(); }
 
@@ -66,8 +68,14 @@ struct ReplayCheck {
 /// The board side of the replay: BusPort calls answered from the recording.
 class ReplayPort final : public hrp4::BusPort {
  public:
-  explicit ReplayPort(RecordReader& r, ReplayCheck& c) : r_(r), check_(c) {}
+  ReplayPort(RecordReader& r, ReplayCheck& c) : r_(r), check_(c) {
+    sent_.reserve(kSentCapacity);
+    frames_.reserve(kSentCapacity / 16);
+  }
   void set_tick(std::uint64_t k) { tick_ = k; }
+  /// Compares this tick's sent frames with the recorded ones (after the frame, so the comparison
+  /// is not part of the board-write task's cost: send() only copies, as a transmit queue would).
+  void verify_sent();
 
   Status send(const std::uint8_t* frame, std::size_t n) override;
   Status flush() override;
@@ -81,6 +89,14 @@ class ReplayPort final : public hrp4::BusPort {
   ReplayCheck& check_;
   std::uint64_t tick_ = 0;
   mutable hal::Nanoseconds last_now_{0};
+  struct Sent {
+    std::size_t offset, length;            ///< the replay's frame in sent_
+    const std::uint8_t* recorded;          ///< the recorded frame (in the reader's bytes)
+    std::size_t recorded_length;
+  };
+  static constexpr std::size_t kSentCapacity = 1 << 16;
+  std::vector<std::uint8_t> sent_;
+  std::vector<Sent> frames_;
 };
 
 class SilReplay {
