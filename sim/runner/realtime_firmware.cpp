@@ -52,6 +52,7 @@ RealtimeFirmware::RealtimeFirmware(sil::SilBoard& board, App& app, std::vector<M
   latency_ns_.reserve(ticks + 1);
   plant_ns_.reserve(ticks + 1);
   overruns_.reserve(kMaxLogged);
+  late_.reserve(kMaxLogged);
 }
 
 bool RealtimeFirmware::start(std::string& error) {
@@ -115,6 +116,19 @@ exec::FrameOutcome RealtimeFirmware::step(double t) {
   }
   const exec::RealtimeFrame f = driver_.next_frame(timed_);
   if (latency_ns_.size() < latency_ns_.capacity()) latency_ns_.push_back(f.latency.count());
+  if (f.latency.count() > kLateStart) {
+    ++late_count_;
+    if (late_.size() < kMaxLogged) {
+      LateStart l;
+      l.tick = f.outcome.tick;
+      l.latency_ns = f.latency.count();
+      l.missed = f.missed;
+      l.fsm_state = app_.carry().enabled() ? static_cast<std::uint8_t>(app_.carry().output().state) : 255;
+      l.wbc_state = static_cast<std::uint8_t>(app_.tick_output().state);
+      late_.push_back(l);
+    }
+  }
+  if (f.outcome.entered_safe_stop && stop_tick_ < 0) stop_tick_ = static_cast<std::int64_t>(f.outcome.tick);
   ++tick_;
   return f.outcome;
 }
@@ -124,7 +138,8 @@ std::string RealtimeFirmware::to_json(const std::string& name) const {
   o << "{\n  \"scenario\": " << hostio::json_string(name) << ",\n  \"machine\": " << sim::to_json(machine_)
     << ",\n  \"frames\": " << driver_.frames() << ", \"missed_grid_points\": " << driver_.missed_frames()
     << ", \"wait_failures\": " << wait_failures_ << ", \"overruns\": " << overrun_count_
-    << ", \"safe_stop_reason\": " << hostio::json_string(exec::to_string(exec_.safe_stop_reason())) << ",\n  \"tick_start_jitter\": ";
+    << ", \"safe_stop_reason\": " << hostio::json_string(exec::to_string(exec_.safe_stop_reason()))
+    << ", \"safe_stop_tick\": " << stop_tick_ << ", \"late_starts\": " << late_count_ << ",\n  \"tick_start_jitter\": ";
   json_summary(o, summarize(latency_ns_));
   o << ",\n  \"plant_step\": ";
   json_summary(o, summarize(plant_ns_));
@@ -145,6 +160,13 @@ std::string RealtimeFirmware::to_json(const std::string& name) const {
       << ", \"phase\": \"" << phase_name(r.phase) << "\", \"wbc_state\": \""
       << wbc::to_string(static_cast<wbc::WbcState>(r.wbc_state)) << "\", \"fsm_state\": \"" << fsm_name(r.fsm_state) << "\"}";
   }
+  o << "\n  ],\n  \"late_start_log\": [";
+  for (std::size_t i = 0; i < late_.size(); ++i) {
+    const LateStart& l = late_[i];
+    o << (i ? "," : "") << "\n    {\"tick\": " << l.tick << ", \"latency_us\": " << fmt("%.1f", 1e-3 * static_cast<double>(l.latency_ns))
+      << ", \"missed\": " << l.missed << ", \"wbc_state\": \"" << wbc::to_string(static_cast<wbc::WbcState>(l.wbc_state))
+      << "\", \"fsm_state\": \"" << fsm_name(l.fsm_state) << "\"}";
+  }
   o << "\n  ]\n}\n";
   return o.str();
 }
@@ -156,7 +178,9 @@ std::string RealtimeFirmware::to_markdown(const std::string& name) const {
        "plant, which computed each 5 ms in the idle part of the period. "
     << driver_.frames() << " frames, " << driver_.missed_frames() << " missed grid points, " << wait_failures_
     << " failed plant waits, " << overrun_count_ << " task overruns; safe stop: "
-    << exec::to_string(exec_.safe_stop_reason()) << ".\n\n";
+    << exec::to_string(exec_.safe_stop_reason());
+  if (stop_tick_ >= 0) o << " (entered in the frame of tick " << stop_tick_ << ")";
+  o << "; " << late_count_ << " tick starts later than 1 ms.\n\n";
   o << "| what [us] | n | min | median | p99 | p99.9 | max | budget | overruns | budget / p99.9 |\n"
        "|---|---|---|---|---|---|---|---|---|---|\n";
   md_row(o, "tick start jitter (wake-up - grid point)", summarize(latency_ns_), 0, 0);
@@ -179,6 +203,15 @@ std::string RealtimeFirmware::to_markdown(const std::string& name) const {
       << wbc::to_string(static_cast<wbc::WbcState>(r.wbc_state)) << " | " << fsm_name(r.fsm_state) << " |\n";
   }
   if (overruns_.size() > 200) o << "\n(" << overruns_.size() - 200 << " more in timing.json)\n";
+  o << "\n## Late tick starts (woke > 1 ms after the grid point)\n\n";
+  if (late_.empty()) o << "None.\n";
+  else o << "| tick | wake-up latency [us] | grid points missed after it | WBC state | FSM state |\n|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < late_.size() && i < 100; ++i) {
+    const LateStart& l = late_[i];
+    o << "| " << l.tick << " | " << fmt("%.1f", 1e-3 * static_cast<double>(l.latency_ns)) << " | " << l.missed << " | "
+      << wbc::to_string(static_cast<wbc::WbcState>(l.wbc_state)) << " | " << fsm_name(l.fsm_state) << " |\n";
+  }
+  if (late_.size() > 100) o << "\n(" << late_.size() - 100 << " more in timing.json)\n";
   return o.str();
 }
 

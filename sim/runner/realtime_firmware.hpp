@@ -32,6 +32,15 @@ struct Overrun {
   std::uint8_t phase = 0;
 };
 
+/// A frame that started late: woke more than kLateStart after its grid point.
+struct LateStart {
+  std::uint64_t tick = 0;
+  std::int64_t latency_ns = 0;
+  std::uint32_t missed = 0;      ///< grid points skipped after this frame
+  std::uint8_t fsm_state = 255;
+  std::uint8_t wbc_state = 0;
+};
+
 class RealtimeFirmware {
  public:
   using App = FirmwareLoop::App;
@@ -82,7 +91,11 @@ class RealtimeFirmware {
   std::vector<Overrun> overruns_;
   std::uint64_t overrun_count_ = 0;     ///< all of them (overruns_ keeps the first kMaxLogged)
   std::uint64_t wait_failures_ = 0;
+  std::vector<LateStart> late_;
+  std::uint64_t late_count_ = 0;
+  std::int64_t stop_tick_ = -1;  ///< the frame that entered the safe stop (-1: none)
   static constexpr std::size_t kMaxLogged = 10000;
+  static constexpr std::int64_t kLateStart = 1000000;  ///< [ns] 1 ms: a fifth of the period
 };
 
 }  // namespace cocarry::sim

@@ -27,9 +27,15 @@ TEST(SilTiming, StandPushOnTheRealtimeDriver) {
   // Every period ran a frame unless the plant's wait failed (it does not in this scenario).
   EXPECT_EQ(rt->driver().frames(), 600u);
   EXPECT_EQ(e.perf(exec::TaskId::kBoardRead).count(), 600u);
-  // Missed grid points are possible on a loaded host; the WPG still runs in minor frame 0 only.
-  EXPECT_LE(e.perf(exec::TaskId::kWpg).count(), 30u);
-  EXPECT_GE(e.perf(exec::TaskId::kWpg).count() + e.skipped(exec::TaskId::kWpg), 30u);
+  // The WPG runs in minor frame 0 of each 20 frames (missed grid points do not change that); a
+  // host stall beyond the 15 ms watchdog safe-stops the firmware, which then plans no more.
+  const std::uint64_t plans = e.perf(exec::TaskId::kWpg).count() + e.skipped(exec::TaskId::kWpg);
+  if (e.safe_stopped()) {
+    EXPECT_LE(plans, 30u);
+    std::printf("safe stop on this host: %s\n", exec::to_string(e.safe_stop_reason()));
+  } else {
+    EXPECT_EQ(plans, 30u);
+  }
   EXPECT_EQ(rt->driver().wake_latency().count(), 600u);
   const std::string json = rt->to_json("stand_push"), md = rt->to_markdown("stand_push");
   for (const char* key : {"\"tick_start_jitter\"", "\"plant_step\"", "\"overrun_log\"", "\"machine\"", "\"whole_body\""})

@@ -1,6 +1,6 @@
 // cocarry-wcet: worst-case execution-time profile of the firmware's tasks, replayed from SIL
 // recordings (cocarry-sil run ... --record FILE).
-//   cocarry-wcet measure REC... --out DIR [--cold-every N] [--evict-mib M]
+//   cocarry-wcet measure REC... --out DIR [--cold-every N] [--evict-mib M] [--passes P] [--fifo]
 //       DIR/wcet.json, DIR/wcet.md (plots: plot_wcet.py DIR)
 //   cocarry-wcet count REC
 //       one replay through never-inlined count_<task>() functions, for callgrind (docs/timing.md)
@@ -21,12 +21,13 @@ namespace {
 constexpr int kExitOk = 0, kExitNotExact = 1, kExitUsage = 2, kExitOutput = 3;
 
 void print_usage(std::ostream& o) {
-  o << "usage: cocarry-wcet measure REC... --out DIR [--cold-every N] [--evict-mib M]\n"
+  o << "usage: cocarry-wcet measure REC... --out DIR [--cold-every N] [--evict-mib M] [--passes P] [--fifo]\n"
        "       cocarry-wcet count REC\n"
        "  REC            a SIL recording (cocarry-sil run SCENARIO --out D --record REC)\n"
        "  --out DIR      output folder: wcet.json, wcet.md\n"
        "  --cold-every N cold-cache measurement every N-th tick (default 10; 0: none)\n"
        "  --evict-mib M  bytes written and read to evict the caches [MiB] (default 64)\n"
+       "  --passes P     warm replays per recording; per tick the smallest time is the input's cost (default 3)\n"
        "  --fifo         measure under mlockall + SCHED_FIFO (fw/exec's enter_realtime): other processes\n"
        "                 cannot preempt the replay (a refusal is reported once and the run continues)\n"
        "exit status: 0 ok, 1 a replay was not bit-exact, 2 bad usage or recording, 3 cannot write output\n";
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   }
   if (command != "measure" && command != "count") return usage_error("unknown command '" + command + "'");
   std::vector<std::string> recs;
-  long long cold_every = 10, evict_mib = 64;
+  long long cold_every = 10, evict_mib = 64, passes = 3;
   bool fifo = false;
   while (o.next(a)) {
     if (a == "--out") {
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
       if (!o.integer(a, 0, 100000, cold_every)) return usage_error(o.error());
     } else if (a == "--evict-mib") {
       if (!o.integer(a, 1, 4096, evict_mib)) return usage_error(o.error());
+    } else if (a == "--passes") {
+      if (!o.integer(a, 1, 100, passes)) return usage_error(o.error());
     } else if (a == "--fifo") {
       fifo = true;
     } else if (a.size() > 1 && a[0] == '-') {
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
   }
   Measurement m;
   m.cold_every = static_cast<int>(cold_every);
+  m.warm_passes = static_cast<int>(passes);
   CacheEvictor evictor(static_cast<std::size_t>(evict_mib) << 20);
   m.evict_bytes = evictor.bytes();
   for (std::size_t i = 0; i < recs.size(); ++i) {

@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <memory>
 
 namespace cocarry::wcet {
@@ -28,13 +29,19 @@ void yield_before_throttle(std::int64_t& since) {
 }
 
 /// Replays the whole recording through `probe`; fills one TickRecord per frame.
-void replay(sim::SilReplay& rp, ProbeApp& probe, int index, std::vector<TickRecord>& out, bool cold,
+enum class Pass { kFirstWarm, kRepeatWarm, kCold };
+
+/// One replay of the whole recording through `probe`. The first warm pass appends one TickRecord
+/// per frame (from `base` on); a repeated warm pass keeps each piece's smallest and largest time;
+/// the cold pass fills the cold times of the sampled ticks. The replay is deterministic, so frame
+/// i of every pass is the same tick.
+void replay(sim::SilReplay& rp, ProbeApp& probe, int index, std::vector<TickRecord>& out, std::size_t base, Pass pass,
             int cold_every, CacheEvictor* evictor) {
+  const bool cold = pass == Pass::kCold;
   probe.app = &rp.app();
   int last_wbc = -1, last_fsm = -1;
   app::ModeCommand last_mode = rp.app().mode();
   bool was_active = false;
-  std::size_t i = 0;
   std::int64_t since_sleep = monotonic_ns();
   for (;;) {
     yield_before_throttle(since_sleep);
@@ -45,7 +52,16 @@ void replay(sim::SilReplay& rp, ProbeApp& probe, int index, std::vector<TickReco
     if (rp.ticks() == k) break;  // no frame ran: the end
     const App& a = rp.app();
     const app::TelemetryRecord& rec = a.last_record();
-    if (!cold) {
+    const std::size_t at = base + static_cast<std::size_t>(k);
+    if (pass == Pass::kRepeatWarm && at < out.size()) {
+      TickRecord& t = out[at];
+      for (int p = 0; p < kProbeCount; ++p) {
+        if (probe.ns[p] < 0) continue;
+        t.warm[p] = std::min(t.warm[p], probe.ns[p]);
+        t.observed[p] = std::max(t.observed[p], probe.ns[p]);
+        t.warm_cpu[p] = std::min(t.warm_cpu[p], probe.cpu[p]);
+      }
+    } else if (pass == Pass::kFirstWarm) {
       TickRecord t{};
       t.recording = index;
       t.tick = k;
@@ -64,19 +80,13 @@ void replay(sim::SilReplay& rp, ProbeApp& probe, int index, std::vector<TickReco
       was_active = active;
       for (int p = 0; p < kProbeCount; ++p) {
         t.warm[p] = probe.ns[p];
+        t.observed[p] = probe.ns[p];
         t.warm_cpu[p] = probe.cpu[p];
         t.cold[p] = -1;
       }
       out.push_back(t);
-    } else if (probe.evictor != nullptr) {
-      // The cold pass replays the same states (deterministic replay): tick k of both passes match.
-      for (std::size_t j = i; j < out.size(); ++j) {
-        if (out[j].recording == index && out[j].tick == k) {
-          for (int p = 0; p < kProbeCount; ++p) out[j].cold[p] = probe.ns[p];
-          i = j;
-          break;
-        }
-      }
+    } else if (cold && probe.evictor != nullptr && at < out.size()) {
+      for (int p = 0; p < kProbeCount; ++p) out[at].cold[p] = probe.ns[p];
     }
     if (!more) break;
   }
@@ -124,8 +134,9 @@ bool measure_recording(const std::string& path, int index, int cold_every, Cache
   RecordingInfo info;
   info.path = path;
   info.scenario = rp->recording().scenario();
+  const std::size_t base = m.ticks.size();
   ProbeApp probe;
-  replay(*rp, probe, index, m.ticks, false, 0, nullptr);
+  replay(*rp, probe, index, m.ticks, base, Pass::kFirstWarm, 0, nullptr);
   const sim::ReplayCheck& c = rp->check();
   info.ticks = rp->ticks();
   info.exact = c.exact();
@@ -134,11 +145,17 @@ bool measure_recording(const std::string& path, int index, int cold_every, Cache
   info.schedule_mismatches = c.schedule_mismatches;
   info.message = c.message;
   m.recordings.push_back(info);
+  for (int r = 1; r < m.warm_passes; ++r) {
+    rp = open_replay(path, error);
+    if (!rp) return false;
+    ProbeApp again;
+    replay(*rp, again, index, m.ticks, base, Pass::kRepeatWarm, 0, nullptr);
+  }
   if (cold_every > 0 && evictor != nullptr) {
     rp = open_replay(path, error);
     if (!rp) return false;
     ProbeApp cold;
-    replay(*rp, cold, index, m.ticks, true, cold_every, evictor);
+    replay(*rp, cold, index, m.ticks, base, Pass::kCold, cold_every, evictor);
   }
   return true;
 }

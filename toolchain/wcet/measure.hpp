@@ -7,8 +7,9 @@
 
 namespace cocarry::wcet {
 
-/// Warm pass (every tick) and cold pass (caches evicted before each piece, every `cold_every`-th
-/// tick; 0: no cold pass) of one recording, appended to m. false with a message.
+/// m.warm_passes warm passes (every tick; per tick the smallest and the largest time kept) and a
+/// cold pass (caches evicted before each piece, every `cold_every`-th tick; 0: none) of one
+/// recording, appended to m. false with a message.
 bool measure_recording(const std::string& path, int index, int cold_every, CacheEvictor* evictor, Measurement& m,
                        std::string& error);
 

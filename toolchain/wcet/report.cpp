@@ -20,11 +20,11 @@ namespace {
 
 using Filter = std::function<bool(const TickRecord&)>;
 
-enum Pass { kWarm = 0, kCold = 1, kWarmCpu = 2 };
-const char* const kPassNames[] = {"warm", "cold", "warm_cpu"};
+enum Pass { kWarm = 0, kCold = 1, kWarmCpu = 2, kObserved = 3 };
+const char* const kPassNames[] = {"warm", "cold", "warm_cpu", "observed"};
 
 std::int64_t value(const TickRecord& t, int probe, int pass) {
-  return pass == kCold ? t.cold[probe] : pass == kWarmCpu ? t.warm_cpu[probe] : t.warm[probe];
+  return pass == kCold ? t.cold[probe] : pass == kWarmCpu ? t.warm_cpu[probe] : pass == kObserved ? t.observed[probe] : t.warm[probe];
 }
 
 std::vector<std::int64_t> collect(const Measurement& m, int probe, int pass, const Filter& f = nullptr) {
@@ -122,7 +122,7 @@ std::vector<InputClass> input_classes(const Measurement& m) {
 std::string to_json(const Measurement& m, const Machine& mc) {
   std::ostringstream o;
   o << "{\n  \"machine\": " << sim::to_json(mc) << ",\n";
-  o << "  \"cold_every\": " << m.cold_every << ", \"evict_bytes\": " << m.evict_bytes << ",\n  \"recordings\": [";
+  o << "  \"warm_passes\": " << m.warm_passes << ", \"cold_every\": " << m.cold_every << ", \"evict_bytes\": " << m.evict_bytes << ",\n  \"recordings\": [";
   for (std::size_t i = 0; i < m.recordings.size(); ++i) {
     const RecordingInfo& r = m.recordings[i];
     o << (i ? "," : "") << "\n    {\"path\": " << hostio::json_string(r.path) << ", \"scenario\": " << hostio::json_string(r.scenario) << ", \"ticks\": " << r.ticks
@@ -132,7 +132,7 @@ std::string to_json(const Measurement& m, const Machine& mc) {
   o << "\n  ],\n  \"pieces\": [";
   for (int p = 0; p < kProbeCount; ++p) {
     o << (p ? "," : "") << "\n    {\"name\": \"" << probe_name(p) << "\", \"budget_us\": " << fmt("%.1f", budget_us(p));
-    for (int pass = 0; pass < 3; ++pass) {
+    for (int pass = 0; pass < 4; ++pass) {
       o << ",\n     \"" << kPassNames[pass] << "\": ";
       json_summary(o, summarize(collect(m, p, pass)));
     }
@@ -163,8 +163,9 @@ std::string to_markdown(const Measurement& m, const Machine& mc) {
   std::ostringstream o;
   o << "# cocarry-wcet report\n\n";
   o << "Machine: " << sim::to_text(mc) << ".\n\n";
-  o << "Wall time (CLOCK_MONOTONIC) of each piece over every replayed tick (warm: the replay runs the ticks back to "
-       "back), and cold: every "
+  o << "Wall time (CLOCK_MONOTONIC) of each piece over every replayed tick. warm: the smallest of " << m.warm_passes
+    << " replays of each tick back to back (the input's own cost: a preemption or a host stall hits one replay, not all), "
+       "observed: the largest of them (with the host's interference), warm_cpu: the thread's CPU time (smallest), cold: every "
     << m.cold_every << "th tick with the caches evicted before each piece (" << m.evict_bytes / (1024 * 1024)
     << " MiB written and read).\n\n";
   o << "| recording | scenario | ticks | replay exact | command frames compared | mismatches |\n|---|---|---|---|---|---|\n";
@@ -172,13 +173,14 @@ std::string to_markdown(const Measurement& m, const Machine& mc) {
     o << "| " << r.path << " | " << r.scenario << " | " << r.ticks << " | " << (r.exact ? "yes" : "NO") << " | "
       << r.frames_compared << " | " << r.frame_mismatches << " frames, " << r.schedule_mismatches << " schedules |\n";
   o << "\n## Per piece [us]\n\n| piece | pass | n | min | median | p99 | p99.9 | max |\n|---|---|---|---|---|---|---|---|\n";
-  Summary warm[kProbeCount], cold[kProbeCount], cpu[kProbeCount];
+  Summary warm[kProbeCount], cold[kProbeCount], cpu[kProbeCount], seen[kProbeCount];
   for (int p = 0; p < kProbeCount; ++p) {
     warm[p] = summarize(collect(m, p, kWarm));
     cold[p] = summarize(collect(m, p, kCold));
     cpu[p] = summarize(collect(m, p, kWarmCpu));
-    for (int c = 0; c < 3; ++c) {
-      const Summary& s = c == kCold ? cold[p] : c == kWarmCpu ? cpu[p] : warm[p];
+    seen[p] = summarize(collect(m, p, kObserved));
+    for (int c = 0; c < 4; ++c) {
+      const Summary& s = c == kCold ? cold[p] : c == kWarmCpu ? cpu[p] : c == kObserved ? seen[p] : warm[p];
       o << "| " << probe_name(p) << " | " << kPassNames[c] << " | " << s.n << " | " << fmt("%.1f", s.min_us)
         << " | " << fmt("%.1f", s.median_us) << " | " << fmt("%.1f", s.p99_us) << " | " << fmt("%.1f", s.p999_us)
         << " | " << fmt("%.1f", s.max_us) << " |\n";
@@ -188,7 +190,7 @@ std::string to_markdown(const Measurement& m, const Machine& mc) {
        "(fw/exec/frame_table.hpp; the WPG sample runs inside the whole-body budget, the executive has what the major "
        "tick's tasks leave of the 5 ms frame).\n\n";
   o << "| piece | budget [us] | worst warm [us] | worst cold [us] | margin [us] | margin [%] | at (recording, tick, state) "
-       "| worst warm CPU time [us] | CPU-time margin [%] |\n|---|---|---|---|---|---|---|---|---|\n";
+       "| worst observed [us] | observed margin [%] |\n|---|---|---|---|---|---|---|---|---|\n";
   for (int p = 0; p < kProbeCount; ++p) {
     const double worst = std::max(warm[p].max_us, cold[p].max_us), b = budget_us(p);
     const TickRecord* w = worst_tick(m, p, cold[p].max_us > warm[p].max_us ? kCold : kWarm);
@@ -198,7 +200,7 @@ std::string to_markdown(const Measurement& m, const Machine& mc) {
     if (w)
       o << " " << m.recordings[static_cast<std::size_t>(w->recording)].scenario << ", " << w->tick << ", "
         << phase_name(w->phase) << " / " << state_name(*w, false) << " / " << state_name(*w, true);
-    o << " | " << fmt("%.1f", cpu[p].max_us) << " | " << fmt("%.0f", b > 0 ? 100 * (b - cpu[p].max_us) / b : 0) << " |\n";
+    o << " | " << fmt("%.1f", seen[p].max_us) << " | " << fmt("%.0f", b > 0 ? 100 * (b - seen[p].max_us) / b : 0) << " |\n";
   }
   // Frames: the sum of one tick's pieces (the WPG sample is part of the whole-body task) against
   // the 5 ms minor frame; a major frame's 20 ticks against 100 ms.

@@ -20,8 +20,9 @@ struct TickRecord {
   bool state_switch = false;   ///< WBC or FSM state differs from the previous tick's
   bool mode_switch = false;    ///< the WPG's behaviour or hold changed since the previous tick
   bool first_plan = false;     ///< the activation tick: the WPG's first plan, every slot cold
-  std::int64_t warm[kProbeCount];
-  std::int64_t warm_cpu[kProbeCount];  ///< the warm pass on the thread's CPU clock
+  std::int64_t warm[kProbeCount];      ///< the smallest of the warm passes' times: the input's cost
+  std::int64_t observed[kProbeCount];  ///< the largest: with whatever the host did meanwhile
+  std::int64_t warm_cpu[kProbeCount];  ///< the warm passes on the thread's CPU clock (smallest)
   std::int64_t cold[kProbeCount];  ///< -1: not measured cold
 };
 
@@ -37,6 +38,7 @@ struct Measurement {
   std::vector<RecordingInfo> recordings;
   std::vector<TickRecord> ticks;
   int cold_every = 0;
+  int warm_passes = 1;
   std::size_t evict_bytes = 0;
 };
 
