@@ -112,6 +112,7 @@ class CarryStage {
   using Vec3 = Eigen::Matrix<S, 3, 1>;
   static constexpr int kHands = 2;  ///< WBC grasp slots 0 (right), 1 (left)
   static constexpr int kArmJoints = 17;  ///< waist Y/P/R; shoulder P/R/Y, elbow P/Y, wrist R/Y per side
+  static constexpr int kWaistPitch = 1;  ///< WAIST_P in the carried joints' list
   using JointVector = Eigen::Matrix<S, model::kNjoints, 1>;
 
   /// grasp_frame: the WBC's grasp frames [right, left]; q0: the standing posture (the hand
@@ -141,6 +142,14 @@ class CarryStage {
       arm_[k] = model::find_joint(model::robot::kTables, arms[k]);
       if (arm_[k] < 0) return Status::kInvalidInput;
     }
+    // The torso task's target (eq. 49: q0's pelvis orientation turned with the feet's yaw) and the
+    // waist pitch's range, for the carried posture (carried_waist_pitch()).
+    torso_frame_ = model::find_frame(model::robot::kTables, "base_link");
+    if (torso_frame_ < 0) return Status::kInvalidInput;
+    model::update_frame_placement(m, d, torso_frame_);
+    torso_q0_ = d.oRf[torso_frame_].template cast<double>();
+    waist_pitch_lower_ = static_cast<double>(m.lower[arm_[kWaistPitch] + 1]);
+    waist_pitch_upper_ = static_cast<double>(m.upper[arm_[kWaistPitch] + 1]);
     q0_posture_ = q0.template tail<model::kNjoints>();
     posture_ = q0_posture_;
     posture_weight_.setOnes();
@@ -190,6 +199,15 @@ class CarryStage {
         posture_(arm_[k]) = q_model(7 + arm_[k]);
         posture_weight_(arm_[k]) = static_cast<S>(settings_.carry_arm_posture_weight);
       }
+      // The carry's torso task (eq. 49) rights the pelvis that the reach (eq. 46-48, no torso
+      // task) leaned forward; the waist takes that lean up so the chest, the arms and the held
+      // hands stay where the lift left them.
+      model::update_frame_placement(m, d, torso_frame_);
+      const Eigen::Matrix3d torso_target =
+          Eigen::AngleAxisd(in_.stance.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * torso_q0_;
+      posture_(arm_[kWaistPitch]) = static_cast<S>(
+          carried_waist_pitch(d.oRf[torso_frame_].template cast<double>(), torso_target,
+                              static_cast<double>(q_model(7 + arm_[kWaistPitch])), waist_pitch_lower_, waist_pitch_upper_));
       posture_changed_ = true;
     } else if (o.state_changed && o.state != fsm::State::kSafeHold) {
       // Every other state: q0's posture (the hands' own tasks place them), uniform weight; a
@@ -208,7 +226,10 @@ class CarryStage {
   bool posture_changed() const { return posture_changed_; }
 
   /// The mode the FSM asks for (ModeLimits-valid: velocities only for the leader).
-  ModeCommand mode() const { return to_mode(fsm_.output(), mission_stop_); }
+  ModeCommand mode() const {
+    const fsm::FsmOutput& o = fsm_.output();
+    return to_mode(o, o.state == fsm::State::kCarry && (mission_stop_ || place_));
+  }
   wbc::WbcState wbc_state() const { return fsm::to_wbc_state(fsm_.output().problem); }
   std::uint8_t gripper() const { return grip_; }
   /// [m] largest distance of a grasp frame to its target this tick (0 without targets).
@@ -270,15 +291,34 @@ class CarryStage {
     }
   }
 
+  /// The waist pitch that keeps the chest's orientation in the world when the pelvis turns from
+  /// `pelvis` to `pelvis_target` (world orientations): the pelvis' lean about its own y axis,
+  /// E = pelvis_target^T pelvis, is added to the waist pitch (the waist pitch axis is the
+  /// pelvis' y axis with the waist yaw at 0; exact for a lean in the sagittal plane), saturated
+  /// to the joint's range [lower, upper].
+  static double carried_waist_pitch(const Eigen::Matrix3d& pelvis, const Eigen::Matrix3d& pelvis_target,
+                                    double waist_pitch, double lower, double upper) {
+    const Eigen::Matrix3d E = pelvis_target.transpose() * pelvis;
+    const double lean = std::atan2(E(0, 2), E(2, 2));
+    return std::fmin(upper, std::fmax(lower, waist_pitch + lean));
+  }
+
   /// FsmOutput -> ModeCommand. A leader with a zero velocity stands (the WPG leader would step in
-  /// place and the quasi-static guards could never hold); stop_lead: the mission ended the carry.
-  static ModeCommand to_mode(const fsm::FsmOutput& o, bool stop_lead) {
+  /// place and the quasi-static guards could never hold); stop: the carry is to end (the mission's
+  /// distance or an operator's place request): the leader stands, the follower stops stepping
+  /// but stays a follower. The follower WPG keeps stepping in place behind a partner who stopped
+  /// (the CoM sways at the step frequency above the quasi-static speed: the place never came);
+  /// the standing leader (K = 0) leans against the wrench, which pushes the held object into a
+  /// partner who holds their end still: a positive feedback (SIL, stretcher: 15 -> 140 N in
+  /// 3.5 s). The standing follower gives way to the wrench instead.
+  static ModeCommand to_mode(const fsm::FsmOutput& o, bool stop) {
     ModeCommand c;
     c.behaviour = static_cast<Behaviour>(o.behaviour);
     c.hold = o.hold;
+    if (c.behaviour == Behaviour::kFollow && stop) c.walk = false;
     if (c.behaviour == Behaviour::kLead) {
       const bool zero = o.vx == 0.0 && o.vy == 0.0 && o.yaw_rate == 0.0;
-      if (zero || stop_lead) {
+      if (zero || stop) {
         c.behaviour = Behaviour::kStand;
       } else {
         c.vx = o.vx;
@@ -422,6 +462,9 @@ class CarryStage {
   Eigen::Vector3d carry_origin_ = Eigen::Vector3d::Zero();
   std::uint8_t grip_ = 0, last_grip_ = 0;
   int arm_[kArmJoints] = {};
+  int torso_frame_ = -1;
+  Eigen::Matrix3d torso_q0_ = Eigen::Matrix3d::Identity();  ///< the torso frame in q0 (feet yaw 0)
+  double waist_pitch_lower_ = 0.0, waist_pitch_upper_ = 0.0;  ///< [rad]
   JointVector q0_posture_ = JointVector::Zero(), posture_ = JointVector::Zero();
   JointVector posture_weight_ = JointVector::Ones();
   bool posture_changed_ = false;

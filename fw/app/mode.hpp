@@ -33,8 +33,12 @@ struct ModeCommand {
   double vx = 0.0;        ///< [m/s] leader: forward velocity reference, robot heading frame
   double vy = 0.0;        ///< [m/s] leader: lateral velocity reference
   double yaw_rate = 0.0;  ///< [rad/s] leader: turning rate of the heading reference
+  /// kFollow only: false = the follower stops stepping and stands, its CoM still compliant to the
+  /// measured wrench (eq. 17-19 with the feet fixed).
+  bool walk = true;
   friend bool operator==(const ModeCommand& a, const ModeCommand& b) {
-    return a.behaviour == b.behaviour && a.hold == b.hold && a.vx == b.vx && a.vy == b.vy && a.yaw_rate == b.yaw_rate;
+    return a.behaviour == b.behaviour && a.hold == b.hold && a.vx == b.vx && a.vy == b.vy && a.yaw_rate == b.yaw_rate &&
+           a.walk == b.walk;
   }
 };
 

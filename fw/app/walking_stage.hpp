@@ -32,8 +32,10 @@ class WalkingStage {
     wrench_sum_.setZero();
     wrench_count_ = 0;
     last_wrench_.setZero();
+    wpg_.set_predictor(nullptr);  // the initial mode's predictor: settings_for()
     const wpg::WpgStatus s = wpg_.init(settings_for(mode), left, right, now_us);
     if (s != wpg::WpgStatus::kOk) return s;
+    follow_mean_.set_window(settings_for(ModeCommand{Behaviour::kFollow}).predictor_window);
     return wpg_.request(command_for(mode));
   }
 
@@ -48,7 +50,12 @@ class WalkingStage {
   /// walking and stopping at its next double-support plan).
   wpg::WpgStatus apply(const ModeCommand& mode) {
     const wpg::WpgStatus s = wpg_.request(command_for(mode));
-    if (s == wpg::WpgStatus::kOk) mode_ = mode;
+    if (s != wpg::WpgStatus::kOk) return s;
+    mode_ = mode;
+    // The follower plans with the gait-cycle mean also when it starts at run time (the generator's
+    // own predictor is the initial mode's): the carrying FSM switches stand -> follow after the
+    // lift. The generator resets the predictor when it switches mode (at its next DS plan).
+    wpg_.set_predictor(mode.behaviour == Behaviour::kFollow ? &follow_mean_ : nullptr);
     return s;
   }
 
@@ -96,7 +103,7 @@ class WalkingStage {
   static wpg::WpgCommand<S> command_for(const ModeCommand& m) {
     wpg::WpgCommand<S> c;
     c.mode = generator_mode(m.behaviour);
-    c.walk = m.behaviour != Behaviour::kStand;
+    c.walk = m.behaviour != Behaviour::kStand && (m.behaviour != Behaviour::kFollow || m.walk);
     c.velocity = wpg::Vec2<S>(static_cast<S>(m.vx), static_cast<S>(m.vy));
     c.yaw_rate = static_cast<S>(m.yaw_rate);
     return c;
@@ -113,6 +120,7 @@ class WalkingStage {
   Vec6 wrench_sum_ = Vec6::Zero();
   int wrench_count_ = 0;
   Vec6 last_wrench_ = Vec6::Zero();
+  wpg::MeanPredictor<S> follow_mean_{};  ///< the follower's predictor after a run-time switch
 };
 
 }  // namespace cocarry::app

@@ -30,7 +30,12 @@ std::uint8_t FaultMonitor::update(const FaultConditions& c, const FsmSettings& s
 
   bool dropped = false;
   if (c.let_go_applies && std::isfinite(c.grasp_load)) {
-    if (c.grasp_load > let_go_peak_) let_go_peak_ = c.grasp_load;
+    // First-order low-pass, time constant let_go_confirm_s (none when that is below a tick),
+    // seeded by the first sample.
+    const double a = s.let_go_confirm_s > s.tick_period_s ? s.tick_period_s / s.let_go_confirm_s : 1.0;
+    let_go_level_ = let_go_level_valid_ ? let_go_level_ + a * (c.grasp_load - let_go_level_) : c.grasp_load;
+    let_go_level_valid_ = true;
+    if (let_go_level_ > let_go_peak_) let_go_peak_ = let_go_level_;
     dropped = let_go_peak_ >= s.let_go_min_peak && c.grasp_load < s.let_go_fraction * let_go_peak_;
   }
   if (confirm(dropped, let_go_ticks_, s.ticks(s.let_go_confirm_s))) mask |= fault_bit(Fault::kPartnerLetGo);

@@ -99,8 +99,9 @@ void Fsm::enter(State to, Guard guard, const FsmInputs& in) noexcept {
       monitor_.reset_let_go();
       break;
     case State::kPlace:
-      place_target_ = in.object;  // where the object is now, at the height it was lifted from
-      place_target_.position.z() = grasped_object_.position.z();
+      // Where the object is now, just below the height it was lifted from (the support stops it).
+      place_target_ = in.object;
+      place_target_.position.z() = grasped_object_.position.z() - settings_.place_depth;
       break;
     case State::kRelease:
       released_object_ = in.object;

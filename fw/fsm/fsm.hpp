@@ -37,6 +37,8 @@ class Fsm {
   const FsmSettings& settings() const noexcept { return settings_; }
   bool configured() const noexcept { return configured_; }
   /// Ticks since the current state was entered.
+  /// [N] the let-go monitor's reference: the peak of the low-passed grasp load since the lift.
+  double let_go_peak() const noexcept { return monitor_.let_go_peak(); }
   std::uint64_t ticks_in_state(std::uint64_t now) const noexcept { return now > entry_tick_ ? now - entry_tick_ : 0; }
 
  private:

@@ -32,6 +32,12 @@ struct FsmSettings {
   double lift_tolerance = 0.02;    ///< [m] object height to the lift set point
   double lift_min_load = 10.0;     ///< [N] wrist vertical load that proves the object is carried (hand-borne cases)
   double place_tolerance = 0.02;   ///< [m] object height to the place set point
+  /// [m] the place's set point is this far below the height the object was lifted from (0 <
+  /// depth < place_tolerance): the support, not the set point, stops the object, and an object
+  /// resting on it is within the tolerance. The held pose is the grasp's, which shifts by
+  /// millimetres over a carry (SIL, stretcher: the robot's end hung 1 cm above its bench with the
+  /// hands at the set point, the wrists still carrying its share).
+  double place_depth = 0.015;
   double placed_max_load = 5.0;    ///< [N] wrist vertical load left once the support carries the object
   double released_max_force = 5.0; ///< [N] each wrist |f| once the grasp is open
 

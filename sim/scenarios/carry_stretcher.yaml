@@ -2,20 +2,20 @@
 # handles at 0.8 m), the robot following as in the spec's Fig. 12. The stretcher rests on a bench
 # (a stand that touches the object only); the robot walks to its rear end, grasps both rear handles
 # (SIL gripper within 12 mm), lifts with the partner, then follows the partner, who walks 0.1 m/s
-# from 1 s after the lift, pauses 8-10 s into the carry (Fig. 12's 13-15 s stop) and stops 28 s
-# into it; the robot's mission asks for the place after 2.3 m, which the FSM takes once the robot
-# stands (quasi-static); place on the bench, release.
+# from 1 s after the lift, pauses 8-10 s into the carry (Fig. 12's 13-15 s stop) and stops 26 s
+# into it (about 2.4 m walked); at 50 s the operator asks for the place: the robot stands, and
+# once quasi-static, places the stretcher on the bench and releases it.
 name: carry_stretcher
-duration: 75.0
+duration: 60.0
 controller:
   kind: firmware
   ramp_time: 1.0
   carry:
     case: stretcher
     role: follower
-    carry_distance: 2.3
     commands:
       - {t: 2.0, request: start}
+      - {t: 50.0, request: place}
 object:
   kind: stretcher
   mass: 8.0
@@ -31,7 +31,7 @@ human:
   speed: 0.1
   heading: [1.0, 0.0, 0.0]
   start: 1.0
-  pauses: [[8.0, 10.0], [28.0, 1000.0]]
+  pauses: [[8.0, 10.0], [26.0, 1000.0]]
   stiffness: 1000
   damping: 60
   angular_stiffness: 0

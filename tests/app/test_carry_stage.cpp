@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "fw/app/carry_stage.hpp"
+#include "fw/app/walking_stage.hpp"
+#include "fw/wbc/robot_wbc.hpp"
 
 using namespace cocarry;
 using namespace cocarry::app;
@@ -39,12 +41,23 @@ TEST(AppCarryStage, FsmOutputMapsOntoTheModeAndAZeroLeaderStands) {
   EXPECT_TRUE(m.hold);
   EXPECT_EQ(m.vx, 0.0);
   EXPECT_EQ(ModeLimits{}.check(m), Status::kOk);
-  // A follower keeps following; its velocity is the WPG's own.
+  // A follower follows (its velocity is the WPG's own) until the carry is to end; then it stops
+  // stepping, still a follower, still holding (the place waits for a quasi-static robot).
   o.behaviour = fsm::Behaviour::kFollow;
-  m = CarryStage<double>::to_mode(o, true);
+  m = CarryStage<double>::to_mode(o, false);
   EXPECT_EQ(m.behaviour, Behaviour::kFollow);
+  EXPECT_TRUE(m.walk);
   EXPECT_EQ(m.vx, 0.0);
   EXPECT_EQ(ModeLimits{}.check(m), Status::kOk);
+  const ModeCommand stopped = CarryStage<double>::to_mode(o, true);
+  EXPECT_EQ(stopped.behaviour, Behaviour::kFollow);
+  EXPECT_FALSE(stopped.walk);
+  EXPECT_TRUE(stopped.hold);
+  EXPECT_FALSE(stopped == m);  // a new mode request
+  EXPECT_EQ(ModeLimits{}.check(stopped), Status::kOk);
+  EXPECT_FALSE(WalkingStage<double>::command_for(stopped).walk);
+  EXPECT_EQ(WalkingStage<double>::command_for(stopped).mode, wpg::Mode::kFollower);
+  EXPECT_TRUE(WalkingStage<double>::command_for(m).walk);
 }
 
 TEST(AppCarryStage, StanceIsTheSoleMidpointAndMeanYaw) {
@@ -88,4 +101,50 @@ TEST(AppCarryStage, SettingsRefuseBodyGraspCasesAndBadMissions) {
   s.carry_distance = 2.0;
   s.lead_vx = NAN;
   EXPECT_EQ(s.validate(), Status::kInvalidInput);
+}
+
+TEST(AppCarryStage, TheWaistTakesUpThePelvisLeanSoTheChestKeepsItsOrientation) {
+  // Oracle: the model's forward kinematics. A pelvis leaned by `lean` about its y axis with the
+  // waist at w, then the pelvis righted with the waist at carried_waist_pitch(): the chest
+  // (WAIST_R's body) has the same world orientation.
+  static model::RobotModel<double> m;
+  static model::RobotData<double> d;
+  ASSERT_EQ(model::build_robot_model(m), Status::kOk);
+  model::RobotModel<double>::ConfigVector q0;
+  ASSERT_EQ(wbc::robot_standing_configuration(m, d, q0), Status::kOk);
+  const int base = model::find_frame(model::robot::kTables, "base_link");
+  const int chest = model::find_body(model::robot::kTables, "WAIST_R_S");
+  const int wp = model::find_joint(model::robot::kTables, "WAIST_P");
+  ASSERT_GE(base, 0);
+  ASSERT_GE(chest, 0);
+  ASSERT_GE(wp, 0);
+  const double lower = m.lower[wp + 1], upper = m.upper[wp + 1];
+  const Eigen::Quaterniond r0(q0(6), q0(3), q0(4), q0(5));  // q0's pelvis (feet heading 0)
+  model::forward_kinematics(m, d, q0);
+  model::update_frame_placement(m, d, base);
+  const Eigen::Matrix3d torso_q0 = d.oRf[base];
+  for (double lean : {-0.22, -0.05, 0.1}) {
+    const Eigen::Quaterniond heading(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));  // the feet's yaw
+    const Eigen::Quaterniond leaned = heading * r0 * Eigen::Quaterniond(Eigen::AngleAxisd(lean, Eigen::Vector3d::UnitY()));
+    const Eigen::Quaterniond upright = heading * r0;
+    model::RobotModel<double>::ConfigVector q = q0;
+    q.segment<4>(3) << leaned.x(), leaned.y(), leaned.z(), leaned.w();
+    q(7 + wp) = 0.73;
+    model::forward_kinematics(m, d, q);
+    model::update_frame_placement(m, d, base);
+    const Eigen::Matrix3d pelvis = d.oRf[base];
+    const Eigen::Matrix3d chest_before = d.oR[chest];
+    const Eigen::Matrix3d target = Eigen::Matrix3d(heading) * torso_q0;
+    const double w = CarryStage<double>::carried_waist_pitch(pelvis, target, 0.73, lower, upper);
+    q.segment<4>(3) << upright.x(), upright.y(), upright.z(), upright.w();
+    q(7 + wp) = w;
+    model::forward_kinematics(m, d, q);
+    EXPECT_LT((d.oR[chest] - chest_before).norm(), 1e-9) << lean;
+    EXPECT_NEAR(w, 0.73 + lean, 1e-9) << lean;
+  }
+  // Saturated at the joint's range.
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d leaned_far(Eigen::AngleAxisd(-0.9, Eigen::Vector3d::UnitY()));
+  EXPECT_EQ(CarryStage<double>::carried_waist_pitch(leaned_far, I, 0.0, lower, upper), lower);
+  EXPECT_EQ(CarryStage<double>::carried_waist_pitch(leaned_far.transpose(), I, 0.5, lower, upper), upper);
 }

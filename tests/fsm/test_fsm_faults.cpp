@@ -181,6 +181,63 @@ TEST(Faults, AStoppedPartnerIsNotALetGo) {
   EXPECT_EQ(rig.fsm.faults().total(), 0u);
 }
 
+TEST(Faults, GaitImpactsOnTheWristsAreNotALetGo) {
+  // Walking with the object: a heel strike shows at the wrists as a single tick of several times
+  // the steady share (SIL: 120 N against a 39 N share). The steady share is what the partner's
+  // let-go would remove; 0.3 x a raw peak of 3.5 x the share exceeds the share itself.
+  Rig rig(CaseId::kStretcher);
+  ASSERT_TRUE(rig.reach(State::kCarry));
+  double share = 0.0;
+  for (int k = 0; k < 2; ++k) share -= rig.plant.inputs().wrist_force[k].z();
+  ASSERT_GE(share, FsmSettings{}.let_go_min_peak);  // the monitor is armed
+  // One impact per step (0.8 s = 160 ticks) for three steps (the scripted carry lasts 3 s).
+  for (int i = 0; i < 3 * 160; ++i) {
+    rig.tick([i](FsmInputs& in) {
+      if (i % 160 == 0)
+        for (Eigen::Vector3d& f : in.wrist_force) f.z() *= 3.5;
+    });
+  }
+  EXPECT_EQ(rig.fsm.state(), State::kCarry);
+  EXPECT_EQ(rig.fsm.faults().total(), 0u);
+  // The reference stays the share: 3.5 x for one tick adds 2.5 x 5 ms / 100 ms of it (plus what
+  // is left of the previous impact after 160 ticks of decay, 0.95^160 < 1e-3 of it).
+  EXPECT_LE(rig.fsm.let_go_peak(), share * (1.0 + 2.5 * 0.05) * 1.001);
+  EXPECT_GE(rig.fsm.let_go_peak(), share * (1.0 - 1e-9));
+  // A real let-go after the impacts is still caught within the confirm time.
+  EXPECT_EQ(rig.until_change(load_vanishes, 200), 20);
+  EXPECT_EQ(rig.fsm.faults().last, Fault::kPartnerLetGo);
+}
+
+TEST(Place, AimsBelowTheSupportAndEndsWhenTheSupportCarriesTheObject) {
+  // The support stops the object at its rest height; the wrists carry its share until it rests.
+  Rig rig(CaseId::kStretcher);
+  const double rest_z = resting_object(CaseId::kStretcher).position.z();
+  ASSERT_TRUE(rig.reach(State::kPlace, 0));
+  const FsmSettings st{};
+  EXPECT_NEAR(rig.fsm.output().object_target.position.z(), rest_z - st.place_depth, 1e-9);
+  const double share = -(rig.plant.inputs().wrist_force[0].z() + rig.plant.inputs().wrist_force[1].z());
+  ASSERT_GT(share, st.placed_max_load);
+  // Held 1.5 cm above the support (within the tolerance of a set point at the rest height, the
+  // old target): the wrists still carry the share, no release.
+  auto hanging = [&](FsmInputs& in) {
+    in.object.position.z() = rest_z + 0.015;
+    in.wrist_force[0] = Eigen::Vector3d(0.0, 0.0, -share / 2);
+    in.wrist_force[1] = in.wrist_force[0];
+  };
+  for (int i = 0; i < 400; ++i) rig.tick(hanging);
+  EXPECT_EQ(rig.fsm.state(), State::kPlace);
+  // Resting on the support (the set point is below it): the support takes the load, release.
+  auto resting = [&](FsmInputs& in) {
+    in.object.position.z() = std::fmax(in.object.position.z(), rest_z);
+    if (in.object.position.z() <= rest_z + 1e-12) {
+      in.wrist_force[0].setZero();
+      in.wrist_force[1].setZero();
+    }
+  };
+  EXPECT_GT(rig.until_change(resting, 400), 0);
+  EXPECT_EQ(rig.fsm.state(), State::kRelease);
+}
+
 TEST(Faults, SimultaneousFaultsRecordTheHighestPriority) {
   Rig rig(CaseId::kStretcher);
   ASSERT_TRUE(rig.reach(State::kCarry));

@@ -45,7 +45,8 @@ RunSummary run_file(const std::string& file, Scenario* out = nullptr) {
   return s;
 }
 
-void expect_complete_carry(const RunSummary& s, const Scenario& sc, double min_travel) {
+// min_lift: the object's rise that shows it was lifted off its support, not dragged.
+void expect_complete_carry(const RunSummary& s, const Scenario& sc, double min_travel, double min_lift) {
   expect_firmware_ran_clean(s);
   // Timing: the minor frame never overran and every task's 99th percentile is within its budget.
   // Single runs over a task's budget do occur on a loaded VM (thread CPU clock), for board_read
@@ -77,9 +78,9 @@ void expect_complete_carry(const RunSummary& s, const Scenario& sc, double min_t
     EXPECT_GT(g.t_closed, 0.0) << g.hand;
     EXPECT_GT(g.t_opened, g.t_closed) << g.hand;
   }
-  // The object: lifted (most of the FSM's lift height), carried, set down upright, not dropped.
+  // The object: lifted, carried, set down upright, not dropped.
   EXPECT_FALSE(c.dropped);
-  EXPECT_GT(c.object_lift_max, 0.05);
+  EXPECT_GT(c.object_lift_max, min_lift);
   EXPECT_GE(c.carry_travel, min_travel);
   EXPECT_LT(c.object_tilt_max, 0.2);
   EXPECT_NEAR(c.object_final_height_error, 0.0, 0.03);
@@ -94,5 +95,19 @@ void expect_complete_carry(const RunSummary& s, const Scenario& sc, double min_t
 TEST(SimCarry, TableLeaderWalksGraspsLiftsCarriesPlacesReleases) {
   Scenario sc;
   const RunSummary s = run_file("carry_table.yaml", &sc);
-  expect_complete_carry(s, sc, 2.0);
+  expect_complete_carry(s, sc, 2.0, 0.05);  // half the table case's 0.10 m lift
+}
+
+TEST(SimCarry, StretcherFollowerWalksGraspsLiftsFollowsPlacesReleases) {
+  // Fig. 12's case: the partner leads (0.1 m/s, a 2 s pause), the robot follows through its wrist
+  // F/T; the operator's place once the partner has stopped. The object: 8 kg, half of its weight
+  // on each end, so the robot's wrists carry about m g / 2 = 39 N while the carry goes on (the
+  // let-go monitor must not mistake the gait's transients for a drop).
+  Scenario sc;
+  const RunSummary s = run_file("carry_stretcher.yaml", &sc);
+  expect_complete_carry(s, sc, 2.0, 0.025);  // half the stretcher case's 0.05 m lift
+  // The partner holds the other half: its mean force over the carry is its share of the weight
+  // (within a third: the robot's pull and the gait's bob), bounded well below the force limit.
+  const double half_weight = 0.5 * sc.object.mass * 9.81;
+  EXPECT_NEAR(s.carry.force_mean, half_weight, half_weight / 3.0);
 }
