@@ -7,6 +7,10 @@
 namespace cocarry::fsm {
 namespace {
 
+// The approach turns to the stance's heading for its last steps: within this many position
+// tolerances of the stance (0.15 m with the default 0.05 m).
+constexpr double kApproachTurnFactor = 3.0;
+
 double clamp_abs(double v, double limit) { return std::fmax(-limit, std::fmin(limit, v)); }
 
 bool uses_live_object(TargetKind k) {
@@ -220,7 +224,19 @@ void Fsm::publish(const FsmInputs& in) noexcept {
       out_.vx = vx;
       out_.vy = vy;
     }
-    const double yaw_error = wrap_angle(targets_.stance.yaw - in.stance.yaw);
+    // Heading: the direction of travel (forward or backward, whichever turns less) while farther
+    // from the stance than kApproachTurnFactor position tolerances, then the stance's. The
+    // leader WPG realises forward steps and turns, side steps only weakly (its lateral tracking
+    // weighs 0.1 of the forward one, docs/wpg.md): an approach that turned to the stance's
+    // heading at once left the error at its side, and the robot hovered 5-11 cm from the stance
+    // (SIL, bucket).
+    double yaw_ref = targets_.stance.yaw;
+    if (stance_distance(in.stance, targets_.stance) > kApproachTurnFactor * settings_.stance_position_tolerance) {
+      const double travel = std::atan2(dy, dx);
+      const double ahead = wrap_angle(travel - in.stance.yaw);
+      yaw_ref = std::fabs(ahead) <= 0.5 * kPi ? travel : wrap_angle(travel + kPi);
+    }
+    const double yaw_error = wrap_angle(yaw_ref - in.stance.yaw);
     if (std::fabs(yaw_error) > settings_.stance_yaw_tolerance) {
       out_.yaw_rate = clamp_abs(settings_.approach_yaw_gain * yaw_error, settings_.approach_max_yaw_rate);
     }

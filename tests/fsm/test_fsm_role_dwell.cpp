@@ -1,5 +1,7 @@
 // Role changes (honoured only inside the carry, in double support), minimum dwell times, the
 // double-support gate on WPG-changing transitions, the approach velocity, and settings checks.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -156,8 +158,40 @@ TEST(Approach, VelocityPointsToTheStanceTargetAndIsSaturated) {
   EXPECT_NEAR(speed, 0.1, 1e-9);
   const double dir = std::atan2(o.stance.y - in.stance.y, o.stance.x - in.stance.x);
   EXPECT_NEAR(std::atan2(o.vy, o.vx), dir - in.stance.yaw, 1e-9);
-  // Heading error: the stretcher's stance faces along the object's yaw, 0.3 rad: 0.5/s x 0.3 rad.
-  EXPECT_NEAR(o.yaw_rate, 0.15, 1e-9);
+  // Far from the stance the robot faces its direction of travel: 0.5/s x the bearing, saturated.
+  const FsmSettings st;
+  EXPECT_NEAR(o.yaw_rate, std::clamp(st.approach_yaw_gain * (dir - in.stance.yaw), -st.approach_max_yaw_rate,
+                                     st.approach_max_yaw_rate), 1e-9);
+}
+
+TEST(Approach, FacesTheTravelFarAndTheStanceHeadingNear) {
+  FsmSettings st;
+  Fsm fsm;
+  const CarryTask task = default_task(CaseId::kBucket);
+  ASSERT_EQ(fsm.configure(st, task), Status::kOk);
+  FsmInputs in;
+  in.object_valid = true;
+  in.object.position = Eigen::Vector3d(0.6, 1.0, 0.175);
+  in.command.start = true;
+  in.support = wpg::SupportPhase::kDoubleSupport;
+  const FsmOutput* o = nullptr;
+  for (int i = 0; i < 400 && (o == nullptr || o->state != State::kWalkToObject); ++i) {
+    in.tick = static_cast<std::uint64_t>(i);
+    o = &fsm.step(in);
+  }
+  ASSERT_EQ(o->state, State::kWalkToObject);
+  const fsm::Stance target = o->stance;
+  // Far, the target behind-left: walk backwards, facing away from it (the smaller turn).
+  in.stance = {target.x + 1.0, target.y - 0.2, 0.0};
+  o = &fsm.step(in);
+  const double away = std::atan2(-0.2, 1.0);  // the bearing from the target to the robot
+  EXPECT_NEAR(o->yaw_rate, st.approach_yaw_gain * away, 1e-9);
+  EXPECT_LT(o->vx, 0.0);
+  // Near (within 3 position tolerances, outside one): the stance's heading.
+  in.stance = {target.x - 0.1, target.y, target.yaw - 0.3};
+  o = &fsm.step(in);
+  EXPECT_NEAR(o->yaw_rate, st.approach_yaw_gain * 0.3, 1e-9);
+  EXPECT_GT(std::hypot(o->vx, o->vy), 0.0);
 }
 
 TEST(Settings, DefaultsAreValidAndBadValuesRejected) {
@@ -173,6 +207,9 @@ TEST(Settings, DefaultsAreValidAndBadValuesRejected) {
   EXPECT_EQ(s.validate(), Status::kInvalidInput);
   s = FsmSettings{};
   s.contact_tolerance = std::nan("");
+  EXPECT_EQ(s.validate(), Status::kInvalidInput);
+  s = FsmSettings{};
+  s.place_depth = s.place_tolerance;  // an object on its support would never pass the guard
   EXPECT_EQ(s.validate(), Status::kInvalidInput);
   s = FsmSettings{};
   s.qp_fail_confirm_ticks = 0;
