@@ -1,4 +1,4 @@
-foreach(board hal hrp4 sil)
+foreach(board hal bus hrp4 sil)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${board}/CMakeLists.txt)
     add_subdirectory(${board})
   endif()

@@ -7,7 +7,7 @@
 
 # cocarry_firmware_rule_libs(<out-var>): the static libraries registered in
 # COCARRY_BAREMETAL_LIBS that the firmware rules bind (fw/ except fw/comm, solvers/, boards/hal,
-# boards/hrp4; docs/build.md). Host-side libraries built with cocarry_firmware_library for its
+# boards/bus, boards/hrp4; docs/build.md). Host-side libraries built with cocarry_firmware_library for its
 # flags (boards/sil, fw/comm) are left out.
 function(cocarry_firmware_rule_libs out)
   get_property(libs GLOBAL PROPERTY COCARRY_BAREMETAL_LIBS)
@@ -20,7 +20,7 @@ function(cocarry_firmware_rule_libs out)
     get_target_property(type ${lib} TYPE)
     get_target_property(dir ${lib} SOURCE_DIR)
     file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${dir})
-    if(type STREQUAL "STATIC_LIBRARY" AND rel MATCHES "^(fw|solvers|boards/hal|boards/hrp4)(/|$)"
+    if(type STREQUAL "STATIC_LIBRARY" AND rel MATCHES "^(fw|solvers|boards/hal|boards/bus|boards/hrp4)(/|$)"
        AND NOT rel MATCHES "^fw/comm(/|$)")
       list(APPEND result ${lib})
     endif()

@@ -11,11 +11,11 @@
 // left arm + hand, right leg, left leg. Model order (the firmware's) is
 //   R leg (HIP_Y HIP_R HIP_P KNEE_P ANKLE_P ANKLE_R) 0-5, L leg 6-11, CHEST_P CHEST_Y 12-13,
 //   NECK_Y NECK_P 14-15, R arm (SHOULDER_P SHOULDER_R SHOULDER_Y ELBOW_P WRIST_Y WRIST_P WRIST_R)
-//   16-22, L arm 23-29;  the 4 hand joints are held by the board (kHeldByBoard).
+//   16-22, L arm 23-29;  the 4 hand joints are held by the board (bus::kHeldByBoard).
 #include <cstdint>
 
 #include "boards/hal/targets/hrp4.hpp"
-#include "boards/hrp4/bus/spec.hpp"
+#include "boards/bus/spec.hpp"
 
 namespace cocarry::hrp4 {
 
@@ -24,14 +24,14 @@ constexpr std::uint32_t kEnc = 16384;  ///< counts per motor revolution (4096-li
 constexpr double kKtLeg = 0.0302;      ///< [Nm/A]
 constexpr double kKtArm = 0.0235;      ///< [Nm/A]
 
-constexpr JointSpec joint(const char* name, std::uint8_t address, std::int16_t model, double gear,
+constexpr bus::JointSpec joint(const char* name, std::uint8_t address, std::int16_t model, double gear,
                           std::int8_t direction, std::int32_t offset, double lower, double upper,
                           double vmax, double kt) {
-  return JointSpec{name, address, model, kEnc, gear, direction, offset, lower, upper, vmax, kt, 0.0, 0.0, 0.0};
+  return bus::JointSpec{name, address, model, kEnc, gear, direction, offset, lower, upper, vmax, kt, 0.0, 0.0, 0.0};
 }
-constexpr JointSpec held(const char* name, std::uint8_t address, double gear, std::int8_t direction,
+constexpr bus::JointSpec held(const char* name, std::uint8_t address, double gear, std::int8_t direction,
                          double lower, double upper, double hold, double kp, double kd) {
-  return JointSpec{name, address, kHeldByBoard, kEnc, gear, direction, 0, lower, upper, 3.0, 0.0, hold, kp, kd};
+  return bus::JointSpec{name, address, bus::kHeldByBoard, kEnc, gear, direction, 0, lower, upper, 3.0, 0.0, hold, kp, kd};
 }
 }  // namespace hrp4_detail
 
@@ -39,7 +39,7 @@ inline constexpr const hal::TargetConfig& kTarget = hal::targets::kHrp4;
 constexpr std::uint16_t kHrp4BusJoints = kTarget.bus_joints;      ///< 34
 constexpr std::uint16_t kHrp4ModelJoints = kTarget.model_joints;  ///< 30
 
-inline constexpr JointSpec kHrp4Joints[kHrp4BusJoints] = {
+inline constexpr bus::JointSpec kHrp4Joints[kHrp4BusJoints] = {
     //                 name            addr model gear  dir  offset  lower   upper  vmax  kt
     hrp4_detail::joint("CHEST_P",      0x31, 12, 160.0,  1,     0, -0.30,  0.80, 4.0, hrp4_detail::kKtLeg),
     hrp4_detail::joint("CHEST_Y",      0x32, 13, 160.0,  1,     0, -0.80,  0.80, 4.0, hrp4_detail::kKtLeg),
@@ -78,13 +78,13 @@ inline constexpr JointSpec kHrp4Joints[kHrp4BusJoints] = {
 };
 
 namespace hrp4_detail {
-constexpr ForceSensorSpec ft(const char* name, std::uint8_t address, hal::ForceSensor slot) {
-  return ForceSensorSpec{name, address, slot, 1.0e-3, 5.0e-5, kTarget.range(slot).force, kTarget.range(slot).torque};
+constexpr bus::ForceSensorSpec ft(const char* name, std::uint8_t address, hal::ForceSensor slot) {
+  return bus::ForceSensorSpec{name, address, slot, 1.0e-3, 5.0e-5, kTarget.range(slot).force, kTarget.range(slot).torque};
 }
 }  // namespace hrp4_detail
 
 /// Slot order (hal::ForceSensor: ankles, wrists, each [left, right]); ranges from the target.
-inline constexpr ForceSensorSpec kHrp4ForceSensors[hal::kNumForceSensors] = {
+inline constexpr bus::ForceSensorSpec kHrp4ForceSensors[hal::kNumForceSensors] = {
     //               name         addr  slot                         (1 mN/count, 50 uNm/count)
     hrp4_detail::ft("L_ANKLE_FS", 0x62, hal::ForceSensor::kLeftAnkle),
     hrp4_detail::ft("R_ANKLE_FS", 0x61, hal::ForceSensor::kRightAnkle),
@@ -92,9 +92,9 @@ inline constexpr ForceSensorSpec kHrp4ForceSensors[hal::kNumForceSensors] = {
     hrp4_detail::ft("R_WRIST_FS", 0x63, hal::ForceSensor::kRightWrist),
 };
 
-inline constexpr BoardSpec kHrp4Board{
+inline constexpr bus::BoardSpec kHrp4Board{
     kHrp4Joints, kHrp4BusJoints, kHrp4ModelJoints, kHrp4ForceSensors,
-    ImuSpec{"WAIST_IMU", 0x70, 1.0e-6, 1.0e-5, kTarget.gyro_range, kTarget.accel_range},
+    bus::ImuSpec{"WAIST_IMU", 0x70, 1.0e-6, 1.0e-5, kTarget.gyro_range, kTarget.accel_range},
     hal::Nanoseconds{12'000'000},  // stale after 12 ms: one lost 5 ms frame is tolerated, two are not
     0.1,         // [rad] encoder reading beyond a limit by more than this is implausible
 };
@@ -105,9 +105,9 @@ static_assert(model_map_is_bijection(kHrp4Joints, kHrp4BusJoints, kHrp4ModelJoin
               "HRP-4 model order <-> bus order is not a bijection");
 static_assert(board_matches_target(kHrp4Board, kTarget), "HRP-4 board table differs from its target");
 
-constexpr std::uint16_t count_held(const JointSpec* j, std::uint16_t n) {
+constexpr std::uint16_t count_held(const bus::JointSpec* j, std::uint16_t n) {
   std::uint16_t h = 0;
-  for (std::uint16_t i = 0; i < n; ++i) h = static_cast<std::uint16_t>(h + (j[i].model_index == kHeldByBoard ? 1 : 0));
+  for (std::uint16_t i = 0; i < n; ++i) h = static_cast<std::uint16_t>(h + (j[i].model_index == bus::kHeldByBoard ? 1 : 0));
   return h;
 }
 static_assert(count_held(kHrp4Joints, kHrp4BusJoints) == 4, "HRP-4: exactly the 4 hand joints are held");

@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "boards/hal/targets/jvrc1_sil.hpp"
-#include "boards/hrp4/bus/spec.hpp"
+#include "boards/bus/spec.hpp"
 
 namespace cocarry::sil {
 
@@ -20,14 +20,14 @@ constexpr double kGear = 100.0;
 constexpr double kGearFinger = 50.0;
 constexpr double kKt = 0.05;            ///< [Nm/A]: +-32.7 A on the bus <-> +-163 Nm at the joint
 
-constexpr hrp4::JointSpec joint(const char* name, std::uint8_t address, std::int16_t model, std::int8_t dir,
+constexpr bus::JointSpec joint(const char* name, std::uint8_t address, std::int16_t model, std::int8_t dir,
                                 std::int32_t offset, double lower, double upper, double vmax) {
-  return hrp4::JointSpec{name, address, model, kEnc, kGear, dir, offset, lower, upper, vmax, kKt, 0.0, 0.0, 0.0};
+  return bus::JointSpec{name, address, model, kEnc, kGear, dir, offset, lower, upper, vmax, kKt, 0.0, 0.0, 0.0};
 }
 /// Fingers: held at 0 rad (open hand) with soft gains, no torque sensing.
-constexpr hrp4::JointSpec held(const char* name, std::uint8_t address, std::int8_t dir, double lower,
+constexpr bus::JointSpec held(const char* name, std::uint8_t address, std::int8_t dir, double lower,
                                double upper, double vmax) {
-  return hrp4::JointSpec{name, address, hrp4::kHeldByBoard, kEnc, kGearFinger, dir, 0, lower, upper, vmax, 0.0,
+  return bus::JointSpec{name, address, bus::kHeldByBoard, kEnc, kGearFinger, dir, 0, lower, upper, vmax, 0.0,
                          0.0, 10.0, 0.02};
 }
 }  // namespace sil_detail
@@ -36,7 +36,7 @@ inline constexpr const hal::TargetConfig& kTarget = hal::targets::kJvrc1Sil;
 constexpr std::uint16_t kJvrcBusJoints = kTarget.bus_joints;      ///< 44
 constexpr std::uint16_t kJvrcModelJoints = kTarget.model_joints;  ///< 32
 
-inline constexpr hrp4::JointSpec kJvrcJointTable[kJvrcBusJoints] = {
+inline constexpr bus::JointSpec kJvrcJointTable[kJvrcBusJoints] = {
     sil_detail::joint("R_HIP_P", 0x01,  0,  1,     0, -2.09439510239, 0.785398163397, 12.56636),
     sil_detail::joint("R_HIP_R", 0x02,  1,  1,     0, -0.785398163397, 0.349065850399, 8.90117),
     sil_detail::joint("R_HIP_Y", 0x03,  2,  1,     0, -0.523598775598, 0.785398163397, 8.90117),
@@ -84,33 +84,33 @@ inline constexpr hrp4::JointSpec kJvrcJointTable[kJvrcBusJoints] = {
 };
 
 namespace sil_detail {
-constexpr hrp4::ForceSensorSpec ft(const char* name, std::uint8_t address, hal::ForceSensor slot) {
-  return hrp4::ForceSensorSpec{name, address, slot, 1.0e-3, 1.0e-4, kTarget.range(slot).force,
+constexpr bus::ForceSensorSpec ft(const char* name, std::uint8_t address, hal::ForceSensor slot) {
+  return bus::ForceSensorSpec{name, address, slot, 1.0e-3, 1.0e-4, kTarget.range(slot).force,
                                kTarget.range(slot).torque};
 }
 }  // namespace sil_detail
 
 /// Slot order (hal::ForceSensor: ankles, wrists, each [left, right]); ranges from the target.
-inline constexpr hrp4::ForceSensorSpec kJvrcForceSensors[hal::kNumForceSensors] = {
+inline constexpr bus::ForceSensorSpec kJvrcForceSensors[hal::kNumForceSensors] = {
     sil_detail::ft("L_ANKLE_P_S", 0x62, hal::ForceSensor::kLeftAnkle),
     sil_detail::ft("R_ANKLE_P_S", 0x61, hal::ForceSensor::kRightAnkle),
     sil_detail::ft("L_WRIST_Y_S", 0x64, hal::ForceSensor::kLeftWrist),
     sil_detail::ft("R_WRIST_Y_S", 0x63, hal::ForceSensor::kRightWrist),
 };
 
-inline constexpr hrp4::BoardSpec kJvrc1Board{
+inline constexpr bus::BoardSpec kJvrc1Board{
     kJvrcJointTable, kJvrcBusJoints, kJvrcModelJoints, kJvrcForceSensors,
-    hrp4::ImuSpec{"pelvis_imu", 0x70, 1.0e-6, 1.0e-5, kTarget.gyro_range, kTarget.accel_range},
+    bus::ImuSpec{"pelvis_imu", 0x70, 1.0e-6, 1.0e-5, kTarget.gyro_range, kTarget.accel_range},
     hal::Nanoseconds{12'000'000},  // [ns] stale after two lost frames
     0.1,         // [rad]
 };
 
-static_assert(hrp4::check_board_spec(kJvrc1Board), "JVRC-1 SIL board table is inconsistent");
-static_assert(hrp4::model_map_is_bijection(kJvrcJointTable, kJvrcBusJoints, kJvrcModelJoints),
+static_assert(bus::check_board_spec(kJvrc1Board), "JVRC-1 SIL board table is inconsistent");
+static_assert(bus::model_map_is_bijection(kJvrcJointTable, kJvrcBusJoints, kJvrcModelJoints),
               "JVRC-1 model order <-> bus order is not a bijection");
-static_assert(hrp4::board_matches_target(kJvrc1Board, kTarget), "JVRC-1 SIL board table differs from its target");
+static_assert(bus::board_matches_target(kJvrc1Board, kTarget), "JVRC-1 SIL board table differs from its target");
 
-constexpr const hrp4::BoardSpec& jvrc1_board_spec() { return kJvrc1Board; }
+constexpr const bus::BoardSpec& jvrc1_board_spec() { return kJvrc1Board; }
 
 /// Bus index of a joint name, -1 if unknown (constexpr: usable in static_asserts and tables).
 constexpr int jvrc_bus_index(const char* name) {

@@ -17,7 +17,7 @@
 #include <cstdint>
 
 #include "boards/hal/time.hpp"
-#include "boards/hrp4/bus/link.hpp"
+#include "boards/bus/link.hpp"
 #include "boards/sil/frame_queue.hpp"
 
 namespace cocarry::sil {
@@ -35,8 +35,8 @@ class LockstepLink {
     step_ctx_ = ctx;
   }
 
-  hrp4::BusPort& controller_end() { return controller_; }
-  hrp4::FrameLink& plant_end() { return plant_; }
+  bus::BusPort& controller_end() { return controller_; }
+  bus::FrameLink& plant_end() { return plant_; }
 
   FrameQueue& to_plant() { return to_plant_; }
   FrameQueue& to_controller() { return to_controller_; }
@@ -45,7 +45,7 @@ class LockstepLink {
   void advance(hal::Nanoseconds dt) { now_ += dt; }
 
  private:
-  class ControllerEnd final : public hrp4::BusPort {
+  class ControllerEnd final : public bus::BusPort {
    public:
     explicit ControllerEnd(LockstepLink& l) : l_(l) {}
     Status send(const std::uint8_t* f, std::size_t n) override { return l_.to_plant_.push(f, n); }
@@ -69,7 +69,7 @@ class LockstepLink {
    private:
     LockstepLink& l_;
   };
-  class PlantEnd final : public hrp4::FrameLink {
+  class PlantEnd final : public bus::FrameLink {
    public:
     explicit PlantEnd(LockstepLink& l) : l_(l) {}
     Status send(const std::uint8_t* f, std::size_t n) override { return l_.to_controller_.push(f, n); }

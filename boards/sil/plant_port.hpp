@@ -28,16 +28,16 @@
 #include <cstdint>
 
 #include "boards/hal/frames.hpp"
-#include "boards/hrp4/bus/device_side.hpp"
+#include "boards/bus/device_side.hpp"
 #include "boards/sil/jvrc1_table.hpp"
 #include "fw/core/status.hpp"
 
 namespace cocarry::sil {
 
 /// What the drivers of one joint were told (model/URDF convention, decoded from the bus).
-using PlantJointCommand = hrp4::DeviceJointCommand;
+using PlantJointCommand = bus::DeviceJointCommand;
 /// What the plant reports for one joint.
-using PlantJointState = hrp4::DeviceJointState;
+using PlantJointState = bus::DeviceJointState;
 
 struct PlantCommands {
   PlantJointCommand joints[kJvrcBusJoints];
@@ -55,7 +55,7 @@ struct PlantSensors {
 
 class PlantPort {
  public:
-  explicit PlantPort(hrp4::FrameLink& link) : device_(jvrc1_board_spec(), link) {}
+  explicit PlantPort(bus::FrameLink& link) : device_(jvrc1_board_spec(), link) {}
 
   /// Decode every pending command frame. Joints without a new frame keep their previous command
   /// (fresh = false). kOk when every joint got a fresh command, kStale if some did not, kCorrupt
@@ -69,7 +69,7 @@ class PlantPort {
   /// Encode + send one status frame per joint, 4 F/T frames and the IMU frame, then flush.
   /// kOutOfRange if a value cannot be represented on the bus (that frame is not sent).
   Status send_sensors(const PlantSensors& in) {
-    hrp4::DeviceSensors s;
+    bus::DeviceSensors s;
     s.joints = in.joints;
     s.n_joints = kJvrcBusJoints;
     for (std::uint8_t k = 0; k < hal::kNumForceSensors; ++k) {
@@ -83,11 +83,11 @@ class PlantPort {
 
   const hal::BusHealth& health() const { return device_.health(); }
 
-  /// Emulate the drivers' command watchdog (see hrp4::DeviceSide); 0 = off (default).
+  /// Emulate the drivers' command watchdog (see bus::DeviceSide); 0 = off (default).
   void set_command_watchdog(std::uint16_t frames) { device_.set_command_watchdog(frames); }
 
  private:
-  hrp4::DeviceSide device_;
+  bus::DeviceSide device_;
 };
 
 }  // namespace cocarry::sil

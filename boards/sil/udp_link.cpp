@@ -9,7 +9,7 @@
 
 #include <cstring>
 
-#include "boards/hrp4/bus/frames.hpp"
+#include "boards/bus/frames.hpp"
 
 namespace cocarry::sil {
 namespace {
@@ -43,7 +43,7 @@ std::size_t DatagramReader::next(std::uint8_t* buf, std::size_t cap) {
   const std::size_t left = len_ - pos_;
   std::size_t n = left;  // unknown type / truncated: hand over the rest, the decoder rejects it
   if (left >= 2) {
-    const std::size_t size = hrp4::frame_size(data_[pos_ + 1]);
+    const std::size_t size = bus::frame_size(data_[pos_ + 1]);
     if (size != 0 && size <= left) n = size;
   }
   const std::size_t copied = n < cap ? n : cap;

@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "boards/hal/time.hpp"
-#include "boards/hrp4/bus/link.hpp"
+#include "boards/bus/link.hpp"
 
 namespace cocarry::sil {
 
@@ -57,7 +57,7 @@ class UdpEndpoint {
 };
 
 /// Controller end (used by a SilBoard in the controller process).
-class UdpBusPort final : public hrp4::BusPort {
+class UdpBusPort final : public bus::BusPort {
  public:
   /// timeout: how long wait_next_frame() waits for the plant [ns] (default 4 frames).
   Status open(std::uint16_t local_port, std::uint16_t plant_port, hal::Nanoseconds timeout = hal::kFramePeriod * 4);
@@ -81,7 +81,7 @@ class UdpBusPort final : public hrp4::BusPort {
 };
 
 /// Plant end (used by sil::PlantPort in the plant process).
-class UdpPlantLink final : public hrp4::FrameLink {
+class UdpPlantLink final : public bus::FrameLink {
  public:
   Status open(std::uint16_t local_port, std::uint16_t controller_port);
   std::uint16_t local_port() const { return ep_.local_port(); }

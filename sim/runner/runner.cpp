@@ -910,7 +910,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   sum.board_frames_ok = h.frames_ok;
   {
     // Which devices reported out-of-range values (joints by name, then the F/T sensors, the IMU).
-    const hrp4::BoardSpec& spec = board_.spec();
+    const bus::BoardSpec& spec = board_.spec();
     std::ostringstream d;
     const int n_dev = spec.n_joints + hal::kNumForceSensors + 1;
     for (int i = 0; i < n_dev; ++i) {

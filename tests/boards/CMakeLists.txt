@@ -1,5 +1,5 @@
-# Tests of boards/ (hal, hrp4 bus protocol, sil). Returns early when the boards are not built.
-if(NOT TARGET cocarry_hrp4 OR NOT TARGET cocarry_sil)
+# Tests of boards/ (hal, the bus frame format, hrp4, sil). Returns early when the boards are not built.
+if(NOT TARGET cocarry_bus OR NOT TARGET cocarry_hrp4 OR NOT TARGET cocarry_sil)
   return()
 endif()
 
@@ -10,13 +10,19 @@ endif()
 
 cocarry_add_test(test_boards_codec
   SOURCES test_crc_byte_order.cpp test_frames.cpp test_stream.cpp
-  DEPS cocarry_hrp4 LABELS unit)
+  DEPS cocarry_bus LABELS unit)
 cocarry_add_test(test_boards_tables
   SOURCES test_tables.cpp
   DEPS cocarry_hrp4 cocarry_sil LABELS unit)
 cocarry_add_test(test_boards_bus_board
   SOURCES test_bus_board.cpp test_validate.cpp
   DEPS cocarry_hrp4 cocarry_sil LABELS unit)
+# HRP-4's iob board against a fake iob library (fake_iob.cpp defines the iob C functions).
+if(_alloc_guard)
+  cocarry_add_test(test_boards_iob
+    SOURCES test_iob_board.cpp fake_iob.cpp
+    DEPS cocarry_hrp4 ${_alloc_guard} LABELS unit)
+endif()
 # The per-target configuration against the generated model and the firmware components.
 if(TARGET cocarry_wbc AND TARGET cocarry_model)
   cocarry_add_test(test_boards_target_config

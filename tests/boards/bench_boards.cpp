@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <memory>
 
-#include "boards/hrp4/bus/crc32c.hpp"
-#include "boards/hrp4/bus/frames.hpp"
+#include "boards/bus/crc32c.hpp"
+#include "boards/bus/frames.hpp"
 #include "boards/sil/lockstep_link.hpp"
 #include "boards/sil/plant_port.hpp"
 #include "boards/sil/sil_board.hpp"
@@ -30,8 +30,8 @@ struct Setup {
       c.joints[i].servo_on = true;
       c.joints[i].kp = 500.0;
     }
-    for (const hrp4::JointSpec& j : kJvrcJointTable) {
-      if (j.model_index != hrp4::kHeldByBoard) c.joints[j.model_index].q_ref = 0.5 * (j.lower + j.upper);
+    for (const bus::JointSpec& j : kJvrcJointTable) {
+      if (j.model_index != bus::kHeldByBoard) c.joints[j.model_index].q_ref = 0.5 * (j.lower + j.upper);
     }
     if (board.write(c) != Status::kOk) std::abort();  // the benchmark must time the accepting path
     link.to_plant().clear();
@@ -90,7 +90,7 @@ BENCHMARK(BM_PlantCycle);
 void BM_Crc32c36Bytes(benchmark::State& st) {
   std::uint8_t b[36] = {1, 2, 3};
   for (auto _ : st) {
-    benchmark::DoNotOptimize(hrp4::crc32c(b, 32));
+    benchmark::DoNotOptimize(bus::crc32c(b, 32));
     benchmark::ClobberMemory();
   }
 }

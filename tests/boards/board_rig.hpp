@@ -6,14 +6,14 @@
 #include <functional>
 #include <vector>
 
-#include "boards/hrp4/bus/bus_board.hpp"
-#include "boards/hrp4/bus/device_side.hpp"
+#include "boards/bus/bus_board.hpp"
+#include "boards/bus/device_side.hpp"
 #include "boards/sil/lockstep_link.hpp"
 
 namespace cocarry::testing {
 
 struct BoardRig {
-  explicit BoardRig(const hrp4::BoardSpec& s)
+  explicit BoardRig(const bus::BoardSpec& s)
       : spec(s), board(s, link.controller_end()), device(s, link.plant_end()) {
     link.set_plant_step(&BoardRig::step, this);
   }
@@ -28,7 +28,7 @@ struct BoardRig {
       }
     }
     if (!r.plant_silent) {
-      hrp4::DeviceSensors s;
+      bus::DeviceSensors s;
       s.joints = r.state;
       s.n_joints = r.spec.n_joints;
       for (int k = 0; k < hal::kNumForceSensors; ++k) s.ft[k] = r.ft[k];
@@ -59,12 +59,12 @@ struct BoardRig {
     return board.read(out);
   }
 
-  const hrp4::BoardSpec& spec;
+  const bus::BoardSpec& spec;
   sil::LockstepLink link;
-  hrp4::BusBoard board;
-  hrp4::DeviceSide device;
-  hrp4::DeviceJointCommand cmd[hrp4::kMaxBusJoints];
-  hrp4::DeviceJointState state[hrp4::kMaxBusJoints];
+  bus::BusBoard board;
+  bus::DeviceSide device;
+  bus::DeviceJointCommand cmd[bus::kMaxBusJoints];
+  bus::DeviceJointState state[bus::kMaxBusJoints];
   double ft[hal::kNumForceSensors][6] = {};
   double gyro[3] = {0.01, -0.02, 0.03};
   double accel[3] = {0.1, -0.2, 9.81};
@@ -76,13 +76,13 @@ struct BoardRig {
 };
 
 /// A valid command: every model joint in position mode at the middle of its range.
-inline hal::CommandFrame mid_range_command(const hrp4::BoardSpec& spec) {
+inline hal::CommandFrame mid_range_command(const bus::BoardSpec& spec) {
   hal::CommandFrame c;
   c.n_joints = spec.n_model_joints;
   c.power_on = true;
   for (std::uint16_t i = 0; i < spec.n_joints; ++i) {
-    const hrp4::JointSpec& j = spec.joints[i];
-    if (j.model_index == hrp4::kHeldByBoard) continue;
+    const bus::JointSpec& j = spec.joints[i];
+    if (j.model_index == bus::kHeldByBoard) continue;
     hal::JointCommand& jc = c.joints[j.model_index];
     jc.q_ref = 0.5 * (j.lower + j.upper) + 0.01 * j.model_index;
     jc.kp = 1000.0 + j.model_index;

@@ -14,7 +14,7 @@
 #include <vector>
 #include <memory>
 
-#include "boards/hrp4/hrp4_board.hpp"
+#include "boards/sil/sil_board.hpp"
 #include "boards/sil/lockstep_link.hpp"
 #include "boards/sil/plant_port.hpp"
 #include "boards/sil/sil_board.hpp"
@@ -24,7 +24,7 @@ namespace {
 using namespace cocarry;
 
 struct Plant {
-  explicit Plant(hrp4::FrameLink& l) : port(l) {}
+  explicit Plant(bus::FrameLink& l) : port(l) {}
   sil::PlantPort port;
   sil::PlantCommands cmd;
   sil::PlantSensors sensors;
@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
   link->set_plant_step(&Plant::step, plant.get());
   c->n_joints = sil::kJvrcModelJoints;
   c->power_on = true;
-  for (const hrp4::JointSpec& j : sil::kJvrcJointTable) {
-    if (j.model_index == hrp4::kHeldByBoard) continue;
+  for (const bus::JointSpec& j : sil::kJvrcJointTable) {
+    if (j.model_index == bus::kHeldByBoard) continue;
     hal::JointCommand& jc = c->joints[j.model_index];
     jc.q_ref = 0.5 * (j.lower + j.upper);
     jc.kp = 500.0;

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "boards/hrp4/bus/byte_order.hpp"
-#include "boards/hrp4/bus/crc32c.hpp"
-#include "boards/hrp4/bus/frames.hpp"
+#include "boards/bus/byte_order.hpp"
+#include "boards/bus/crc32c.hpp"
+#include "boards/bus/frames.hpp"
 #include "boards/sil/lockstep_link.hpp"
 #include "boards/sil/sil_board.hpp"
 
@@ -19,9 +19,9 @@ using namespace cocarry;
 template <class Msg>
 void decode_and_check(const std::uint8_t* data, std::size_t n) {
   Msg m;
-  if (hrp4::decode(data, n, m) != hrp4::DecodeStatus::kOk) return;
-  std::uint8_t again[hrp4::kMaxFrameSize];
-  if (hrp4::encode(m, again, sizeof again) != n || std::memcmp(again, data, n) != 0) std::abort();
+  if (bus::decode(data, n, m) != bus::DecodeStatus::kOk) return;
+  std::uint8_t again[bus::kMaxFrameSize];
+  if (bus::encode(m, again, sizeof again) != n || std::memcmp(again, data, n) != 0) std::abort();
 }
 
 sil::LockstepLink g_link;
@@ -35,13 +35,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::uint8_t buf[256];
   const std::size_t n = size - 1 < sizeof buf ? size - 1 : sizeof buf;
   std::memcpy(buf, data + 1, n);
-  if ((data[0] & 0x08u) != 0u && n >= 4) hrp4::store_u32(buf + n - 4, hrp4::crc32c(buf, n - 4));
+  if ((data[0] & 0x08u) != 0u && n >= 4) bus::store_u32(buf + n - 4, bus::crc32c(buf, n - 4));
   const std::uint8_t* frame = buf;
   switch ((data[0] & 0x07u) % 5) {
-    case 0: decode_and_check<hrp4::JointCommandMsg>(frame, n); break;
-    case 1: decode_and_check<hrp4::JointStatusMsg>(frame, n); break;
-    case 2: decode_and_check<hrp4::ForceTorqueMsg>(frame, n); break;
-    case 3: decode_and_check<hrp4::ImuMsg>(frame, n); break;
+    case 0: decode_and_check<bus::JointCommandMsg>(frame, n); break;
+    case 1: decode_and_check<bus::JointStatusMsg>(frame, n); break;
+    case 2: decode_and_check<bus::ForceTorqueMsg>(frame, n); break;
+    case 3: decode_and_check<bus::ImuMsg>(frame, n); break;
     default:
       (void)g_board.ingest(frame, n);
       (void)g_board.read(g_frame);

@@ -7,14 +7,16 @@
 #include <memory>
 
 #include "board_rig.hpp"
-#include "boards/hrp4/bus/byte_order.hpp"
-#include "boards/hrp4/bus/convert.hpp"
-#include "boards/hrp4/bus/crc32c.hpp"
-#include "boards/hrp4/hrp4_board.hpp"
+#include "boards/bus/byte_order.hpp"
+#include "boards/bus/convert.hpp"
+#include "boards/bus/crc32c.hpp"
+#include "boards/hal/board.hpp"
+#include "boards/hrp4/hrp4_table.hpp"
 #include "boards/sil/jvrc1_table.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
+using namespace cocarry::hrp4;  // HRP-4's table as one more table of the bus
 
 using testing::BoardRig;
 using testing::mid_range_command;
@@ -378,8 +380,8 @@ double hold_and_read_knee(Board& board, hal::CommandFrame& cmd, hal::SensorFrame
   return sensed.joints[knee].q;
 }
 
-TEST(BoardConcept, TheSameFirmwareCodeRunsOnHrp4AndSil) {
-  static_assert(hal::is_board_v<Hrp4Board> && hal::is_board_v<BusBoard>, "boards satisfy the concept");
+TEST(BoardConcept, TheSameFirmwareCodeRunsOnTwoTables) {
+  static_assert(hal::is_board_v<BusBoard>, "the bus board satisfies the concept");
   auto hrp4 = std::make_unique<BoardRig>(kHrp4Board);
   auto jvrc = std::make_unique<BoardRig>(sil::kJvrc1Board);
   auto s = std::make_unique<hal::SensorFrame>();
@@ -394,4 +396,4 @@ TEST(BoardConcept, TheSameFirmwareCodeRunsOnHrp4AndSil) {
 }
 
 }  // namespace
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

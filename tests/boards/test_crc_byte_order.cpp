@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <cstring>
 
-#include "boards/hrp4/bus/byte_order.hpp"
-#include "boards/hrp4/bus/crc32c.hpp"
+#include "boards/bus/byte_order.hpp"
+#include "boards/bus/crc32c.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
 
 TEST(Crc32c, CatalogueCheckValue) {
@@ -79,4 +79,4 @@ TEST(ByteOrder, UnalignedAccess) {
 }
 
 }  // namespace
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

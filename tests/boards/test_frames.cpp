@@ -4,11 +4,11 @@
 #include <cstdint>
 #include <cstring>
 
-#include "boards/hrp4/bus/byte_order.hpp"
-#include "boards/hrp4/bus/crc32c.hpp"
-#include "boards/hrp4/bus/frames.hpp"
+#include "boards/bus/byte_order.hpp"
+#include "boards/bus/crc32c.hpp"
+#include "boards/bus/frames.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
 
 JointCommandMsg sample_command() {
@@ -229,4 +229,4 @@ TEST(Frames, ReservedBitsAndEnumValuesRejectedEvenWithGoodCrc) {
 }
 
 }  // namespace
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

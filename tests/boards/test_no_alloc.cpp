@@ -12,7 +12,7 @@ namespace cocarry::sil {
 namespace {
 
 struct Plant {
-  explicit Plant(hrp4::FrameLink& l) : port(l) {}
+  explicit Plant(bus::FrameLink& l) : port(l) {}
   PlantPort port;
   PlantCommands cmd;
   PlantSensors sensors;

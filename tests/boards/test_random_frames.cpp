@@ -13,11 +13,11 @@
 #include <memory>
 #include <random>
 
-#include "boards/hrp4/bus/frames.hpp"
+#include "boards/bus/frames.hpp"
 #include "boards/sil/lockstep_link.hpp"
 #include "boards/sil/sil_board.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
 
 constexpr int kFramesPerDecoder = 1'000'000;
@@ -197,4 +197,4 @@ TEST(RandomFrames, BoardAccountsForEveryFrame) {
 }
 
 }  // namespace
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

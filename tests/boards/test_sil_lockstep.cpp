@@ -13,7 +13,7 @@ namespace cocarry::sil {
 namespace {
 
 struct ToyPlant {
-  explicit ToyPlant(hrp4::FrameLink& link) : port(link) {}
+  explicit ToyPlant(bus::FrameLink& link) : port(link) {}
   PlantPort port;
   PlantCommands cmd;
   PlantSensors sensors;

@@ -132,18 +132,18 @@ TEST(SilUdp, LateControllerCountsPiledUpFramesAsMissedAndKeepsTheNewest) {
 
 TEST(DatagramReader, SplitsFramesAndHandsOverGarbageWhole) {
   std::uint8_t d[100] = {};
-  hrp4::ImuMsg m;
+  bus::ImuMsg m;
   m.address = 0x70;
-  const std::size_t n = hrp4::encode(m, d, sizeof d);
-  std::size_t len = n + hrp4::encode(m, d + n, sizeof d - n);
+  const std::size_t n = bus::encode(m, d, sizeof d);
+  std::size_t len = n + bus::encode(m, d + n, sizeof d - n);
   d[len++] = 0xA5;  // a stray header byte + unknown type
   d[len++] = 0x77;
   d[len++] = 0x00;
   DatagramReader r;
   r.load(d, len);
   std::uint8_t f[64];
-  EXPECT_EQ(r.next(f, sizeof f), hrp4::kImuSize);
-  EXPECT_EQ(r.next(f, sizeof f), hrp4::kImuSize);
+  EXPECT_EQ(r.next(f, sizeof f), bus::kImuSize);
+  EXPECT_EQ(r.next(f, sizeof f), bus::kImuSize);
   EXPECT_EQ(r.next(f, sizeof f), 3u);
   EXPECT_EQ(r.next(f, sizeof f), 0u);
 }

@@ -1,9 +1,9 @@
 // Sequence and staleness rules (docs/boards.md).
 #include <gtest/gtest.h>
 
-#include "boards/hrp4/bus/stream.hpp"
+#include "boards/bus/stream.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
 
 TEST(Stream, FirstFrameSyncsAnySequence) {
@@ -67,4 +67,4 @@ TEST(Stream, StaleAfterTimeoutOnceThenResyncs) {
 }
 
 }  // namespace
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

@@ -4,12 +4,13 @@
 #include <cmath>
 #include <cstring>
 
-#include "boards/hrp4/bus/convert.hpp"
+#include "boards/bus/convert.hpp"
 #include "boards/hrp4/hrp4_table.hpp"
 #include "boards/sil/jvrc1_table.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
+using namespace cocarry::hrp4;  // HRP-4's table as one more table of the bus
 
 const JointSpec& hrp4_joint(const char* name) {
   for (const JointSpec& j : kHrp4Joints) {
@@ -169,4 +170,4 @@ TEST(JvrcTable, ModelOrderIsTheUrdfOrderWithoutFingers) {
 }
 
 }  // namespace
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

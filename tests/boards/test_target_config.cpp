@@ -34,8 +34,8 @@ TEST(TargetConfig, SilJointMapIsTheModelsJointOrder) {
   ASSERT_EQ(jvrc1().nbodies, t.model_joints + 1);
   int seen[hal::kMaxJoints] = {};
   int held = 0;
-  for (const hrp4::JointSpec& j : sil::kJvrcJointTable) {
-    if (j.model_index == hrp4::kHeldByBoard) {
+  for (const bus::JointSpec& j : sil::kJvrcJointTable) {
+    if (j.model_index == bus::kHeldByBoard) {
       // Only the fingers are held (toolchain/robots/jvrc1.yaml locks exactly them).
       EXPECT_TRUE(std::strstr(j.name, "THUMB") || std::strstr(j.name, "INDEX") || std::strstr(j.name, "LITTLE")) << j.name;
       ++held;
@@ -129,40 +129,40 @@ TEST(TargetConfig, FirmwareReadsItsTargetsSensorMapAndRanges) {
 }
 
 TEST(TargetConfig, ModelChecksRejectWrongTables) {
-  EXPECT_TRUE(hrp4::joints_match_model(sil::kJvrc1Board, jvrc1(), 1e-9));
+  EXPECT_TRUE(bus::joints_match_model(sil::kJvrc1Board, jvrc1(), 1e-9));
   // Another robot's table (HRP-4: 30 model joints) is not JVRC-1's.
-  EXPECT_FALSE(hrp4::joints_match_model(hrp4::kHrp4Board, jvrc1(), 1e-9));
+  EXPECT_FALSE(bus::joints_match_model(hrp4::kHrp4Board, jvrc1(), 1e-9));
   // Two model indices swapped (R_HIP_P <-> R_HIP_R): still a bijection, but not the model's order.
-  hrp4::JointSpec joints[sil::kJvrcBusJoints];
+  bus::JointSpec joints[sil::kJvrcBusJoints];
   for (int i = 0; i < sil::kJvrcBusJoints; ++i) joints[i] = sil::kJvrcJointTable[i];
-  hrp4::BoardSpec b = sil::kJvrc1Board;
+  bus::BoardSpec b = sil::kJvrc1Board;
   b.joints = joints;
   std::swap(joints[0].model_index, joints[1].model_index);
-  EXPECT_TRUE(hrp4::model_map_is_bijection(joints, sil::kJvrcBusJoints, sil::kJvrcModelJoints));
-  EXPECT_FALSE(hrp4::joints_match_model(b, jvrc1(), 1e-9));
+  EXPECT_TRUE(bus::model_map_is_bijection(joints, sil::kJvrcBusJoints, sil::kJvrcModelJoints));
+  EXPECT_FALSE(bus::joints_match_model(b, jvrc1(), 1e-9));
   std::swap(joints[0].model_index, joints[1].model_index);
-  ASSERT_TRUE(hrp4::joints_match_model(b, jvrc1(), 1e-9));
+  ASSERT_TRUE(bus::joints_match_model(b, jvrc1(), 1e-9));
   // A limit off by 1 mrad.
   joints[3].upper += 1e-3;
-  EXPECT_FALSE(hrp4::joints_match_model(b, jvrc1(), 1e-9));
+  EXPECT_FALSE(bus::joints_match_model(b, jvrc1(), 1e-9));
 
   // Sensor map with the feet swapped: the frames exist but are on the wrong side.
   hal::TargetConfig t = sil::kTarget;
-  EXPECT_TRUE(hrp4::sensors_match_model(t, jvrc1()));
+  EXPECT_TRUE(bus::sensors_match_model(t, jvrc1()));
   std::swap(t.ft_frame[0], t.ft_frame[1]);
-  EXPECT_FALSE(hrp4::sensors_match_model(t, jvrc1()));
+  EXPECT_FALSE(bus::sensors_match_model(t, jvrc1()));
   t = sil::kTarget;
   t.ft_frame[hal::sensor_index(hal::ForceSensor::kLeftWrist)] = "LeftHand";  // a hand frame, not a sensor
-  EXPECT_FALSE(hrp4::sensors_match_model(t, jvrc1()));
+  EXPECT_FALSE(bus::sensors_match_model(t, jvrc1()));
   t.ft_frame[hal::sensor_index(hal::ForceSensor::kLeftWrist)] = "NoSuchFrame";
-  EXPECT_FALSE(hrp4::sensors_match_model(t, jvrc1()));
+  EXPECT_FALSE(bus::sensors_match_model(t, jvrc1()));
 
   // Board vs target: the other target's table, and a target with a different wrist rating.
-  EXPECT_TRUE(hrp4::board_matches_target(sil::kJvrc1Board, sil::kTarget));
-  EXPECT_FALSE(hrp4::board_matches_target(hrp4::kHrp4Board, sil::kTarget));
+  EXPECT_TRUE(bus::board_matches_target(sil::kJvrc1Board, sil::kTarget));
+  EXPECT_FALSE(bus::board_matches_target(hrp4::kHrp4Board, sil::kTarget));
   t = sil::kTarget;
   t.ft_range[hal::sensor_index(hal::ForceSensor::kRightWrist)].force = 290.0;
-  EXPECT_FALSE(hrp4::board_matches_target(sil::kJvrc1Board, t));
+  EXPECT_FALSE(bus::board_matches_target(sil::kJvrc1Board, t));
   EXPECT_FALSE(hal::check_target(t));  // the two wrists of a target must have one rating
 }
 

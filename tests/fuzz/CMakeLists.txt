@@ -115,5 +115,5 @@ cocarry_fuzzer(urdf
           ${S}/toolchain/common/host_io.cpp
   DEPS PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp)
 cocarry_fuzzer(boards_decoders
-  SOURCES ${S}/tests/boards/fuzz_decoders.cpp ${S}/boards/hrp4/bus/frames.cpp ${S}/boards/hrp4/bus/bus_board.cpp
-          ${S}/boards/hrp4/bus/device_side.cpp)
+  SOURCES ${S}/tests/boards/fuzz_decoders.cpp ${S}/boards/bus/frames.cpp ${S}/boards/bus/bus_board.cpp
+          ${S}/boards/bus/device_side.cpp)

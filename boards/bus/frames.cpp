@@ -1,9 +1,9 @@
-#include "boards/hrp4/bus/frames.hpp"
+#include "boards/bus/frames.hpp"
 
-#include "boards/hrp4/bus/byte_order.hpp"
-#include "boards/hrp4/bus/crc32c.hpp"
+#include "boards/bus/byte_order.hpp"
+#include "boards/bus/crc32c.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
 
 constexpr std::size_t kHeaderSize = 6;
@@ -142,4 +142,4 @@ DecodeStatus decode(const std::uint8_t* data, std::size_t n, ImuMsg& out) {
   return DecodeStatus::kOk;
 }
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 constexpr std::uint8_t kFrameMagic = 0xA5;
 
@@ -122,4 +122,4 @@ DecodeStatus decode(const std::uint8_t* data, std::size_t n, JointStatusMsg& out
 DecodeStatus decode(const std::uint8_t* data, std::size_t n, ForceTorqueMsg& out);
 DecodeStatus decode(const std::uint8_t* data, std::size_t n, ImuMsg& out);
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

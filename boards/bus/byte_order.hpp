@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 constexpr std::uint16_t load_u16(const std::uint8_t* p) {
   return static_cast<std::uint16_t>(static_cast<unsigned>(p[0]) | (static_cast<unsigned>(p[1]) << 8u));
@@ -48,4 +48,4 @@ inline void store_i32(std::uint8_t* p, std::int32_t v) {
   store_u32(p, u);
 }
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

@@ -1,10 +1,10 @@
-#include "boards/hrp4/bus/bus_board.hpp"
+#include "boards/bus/bus_board.hpp"
 
 #include <cmath>
 
-#include "boards/hrp4/bus/convert.hpp"
+#include "boards/bus/convert.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
 
 constexpr double kMinTemperature = -40.0;   ///< plausible driver temperature [degC]
@@ -363,4 +363,4 @@ Status BusBoard::write(const hal::CommandFrame& cmd) {
   return send_targets();
 }
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

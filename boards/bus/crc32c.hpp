@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 struct Crc32cTable {
   std::uint32_t entry[256];
@@ -36,4 +36,4 @@ constexpr std::uint32_t crc32c(const std::uint8_t* data, std::size_t n) {
   return c ^ 0xFFFFFFFFu;
 }
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

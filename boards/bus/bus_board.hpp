@@ -1,19 +1,20 @@
 #pragma once
 // The controller end of the bus: a hal Board (boards/hal/board.hpp) over any BusPort and any
-// BoardSpec. hrp4::Hrp4Board and sil::SilBoard are this class with their tables, so the
-// firmware cannot tell them apart. No heap: all state is sized by kMaxBusJoints.
+// BoardSpec. sil::SilBoard is this class with JVRC-1's table; a robot whose drivers speak this
+// project's frame format uses it with its own table (HRP-4's real interface is hrpsys-base's iob:
+// boards/hrp4/iob_board.hpp). No heap: all state is sized by kMaxBusJoints.
 #include <cstddef>
 #include <cstdint>
 
 #include "boards/hal/frames.hpp"
 #include "boards/hal/validate.hpp"
-#include "boards/hrp4/bus/frames.hpp"
-#include "boards/hrp4/bus/link.hpp"
-#include "boards/hrp4/bus/spec.hpp"
-#include "boards/hrp4/bus/stream.hpp"
+#include "boards/bus/frames.hpp"
+#include "boards/bus/link.hpp"
+#include "boards/bus/spec.hpp"
+#include "boards/bus/stream.hpp"
 #include "fw/core/status.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 /// Per-device counters (the bus-wide ones are in hal::BusHealth): which device is in trouble.
 struct DeviceCounters {
@@ -101,4 +102,4 @@ class BusBoard {
   hal::Nanoseconds frame_start_{};
 };
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

@@ -1,9 +1,9 @@
-#include "boards/hrp4/bus/device_side.hpp"
+#include "boards/bus/device_side.hpp"
 
-#include "boards/hrp4/bus/convert.hpp"
-#include "boards/hrp4/bus/frames.hpp"
+#include "boards/bus/convert.hpp"
+#include "boards/bus/frames.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 namespace {
 
 constexpr std::uint16_t kMaxFramesPerReceive = 4 * kMaxBusJoints;
@@ -190,4 +190,4 @@ Status DeviceSide::send_sensors(const DeviceSensors& in) {
   return result;
 }
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

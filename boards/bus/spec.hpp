@@ -8,7 +8,7 @@
 #include "boards/hal/sensors.hpp"
 #include "boards/hal/target.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr std::uint16_t kMaxBusJoints = 48;   ///< joint drivers on one bus
@@ -160,4 +160,4 @@ constexpr bool board_matches_target(const BoardSpec& b, const hal::TargetConfig&
   return b.imu.gyro_range == t.gyro_range && b.imu.accel_range == t.accel_range;
 }
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

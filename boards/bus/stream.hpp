@@ -4,7 +4,7 @@
 
 #include "boards/hal/time.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 struct StreamTracker {
   bool synced = false;            ///< a frame was accepted since start / since going stale
@@ -55,4 +55,4 @@ constexpr bool update_staleness(StreamTracker& t, hal::Nanoseconds now, hal::Nan
   return false;
 }
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

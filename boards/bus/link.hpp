@@ -10,7 +10,7 @@
 #include "boards/hal/time.hpp"
 #include "fw/core/status.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 class FrameLink {
  public:
@@ -39,4 +39,4 @@ class BusPort : public FrameLink {
   ~BusPort() = default;
 };
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

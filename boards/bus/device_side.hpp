@@ -1,16 +1,16 @@
 #pragma once
 // The DEVICE end of the bus: what the joint drivers and sensors do with the frames. Used by the
 // SIL plant (sil::PlantPort wraps it with the JVRC-1 table) and by tests that stand in for
-// HRP-4's drivers. Joints are indexed in BUS order; values are in model units and convention.
+// a robot's drivers. Joints are indexed in BUS order; values are in model units and convention.
 #include <cstdint>
 
 #include "boards/hal/frames.hpp"
-#include "boards/hrp4/bus/link.hpp"
-#include "boards/hrp4/bus/spec.hpp"
-#include "boards/hrp4/bus/stream.hpp"
+#include "boards/bus/link.hpp"
+#include "boards/bus/spec.hpp"
+#include "boards/bus/stream.hpp"
 #include "fw/core/status.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 /// A joint command as a driver decoded it (model convention).
 struct DeviceJointCommand {
@@ -82,4 +82,4 @@ class DeviceSide {
   std::int16_t joint_of_address_[256];
 };
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

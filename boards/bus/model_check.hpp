@@ -4,10 +4,10 @@
 // tables the model compiler generates). Used in static_asserts where a board is paired with its
 // model (boards/sil/target_config.hpp) and in tests (tests/boards/test_target_config.cpp).
 #include "boards/hal/target.hpp"
-#include "boards/hrp4/bus/spec.hpp"
+#include "boards/bus/spec.hpp"
 #include "fw/model/model_tables.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 /// Model joint i is body i + 1 (body 0 is the floating base).
 constexpr const model::BodyRecord& model_joint(const model::RobotTables& m, int model_index) {
@@ -50,4 +50,4 @@ constexpr bool sensors_match_model(const hal::TargetConfig& t, const model::Robo
   return true;
 }
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus

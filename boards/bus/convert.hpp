@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdint>
 
-#include "boards/hrp4/bus/spec.hpp"
+#include "boards/bus/spec.hpp"
 
-namespace cocarry::hrp4 {
+namespace cocarry::bus {
 
 /// Round x / lsb to the nearest integer in [lo, hi]; false (out untouched) if not representable.
 inline bool to_fixed(double x, double lsb, double lo, double hi, double& rounded) {
@@ -62,4 +62,4 @@ constexpr double kKdLsb = 0.01;           ///< [Nm s/rad per count]
 constexpr double kCurrentLsb = 0.001;     ///< [A/count]
 constexpr double kTemperatureLsb = 0.1;   ///< [degC/count]
 
-}  // namespace cocarry::hrp4
+}  // namespace cocarry::bus
