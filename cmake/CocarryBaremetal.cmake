@@ -4,6 +4,7 @@
 # <target>)`). The image target is created now; its libraries are linked by a call deferred to
 # the end of the top-level CMakeLists, so it sees every component regardless of directory order.
 if(COCARRY_TARGET STREQUAL "bare-metal" AND EXISTS ${PROJECT_SOURCE_DIR}/toolchain/baremetal/CMakeLists.txt)
+  enable_testing()  # link-level tests of the image (nothing runs on the target)
   add_subdirectory(${PROJECT_SOURCE_DIR}/toolchain/baremetal ${PROJECT_BINARY_DIR}/baremetal)
   cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL cocarry_link_baremetal_image)
 endif()

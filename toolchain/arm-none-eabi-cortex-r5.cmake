@@ -12,7 +12,18 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 # built by one compiler, so no object of another ABI is ever linked with it.
 set(_r5_flags "-mcpu=cortex-r5 -marm -mfpu=vfpv3-d16 -mfloat-abi=hard -ffunction-sections -fdata-sections -Wno-psabi")
 set(CMAKE_C_FLAGS_INIT "${_r5_flags}")
-set(CMAKE_CXX_FLAGS_INIT "${_r5_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics")
+# The board: memory map and firmware configuration (boards/cortex_r5/board.cmake by default;
+# -DCOCARRY_BOARD=<file> picks another board's file, docs/board.md "Porting").
+if(NOT COCARRY_BOARD)
+  set(COCARRY_BOARD "${CMAKE_CURRENT_LIST_DIR}/../boards/cortex_r5/board.cmake")
+endif()
+get_filename_component(COCARRY_BOARD "${COCARRY_BOARD}" ABSOLUTE)
+set(COCARRY_BOARD "${COCARRY_BOARD}" CACHE FILEPATH "board file: memory map + firmware configuration")
+include("${COCARRY_BOARD}")
+list(APPEND CMAKE_TRY_COMPILE_PLATFORM_VARIABLES COCARRY_BOARD)
+# -fstack-usage + -fcallgraph-info=su: per-function stack frames and the call graph (.su, .ci next
+# to each object), from which the image report computes the worst stack depth per task.
+set(CMAKE_CXX_FLAGS_INIT "${_r5_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fstack-usage -fcallgraph-info=su -DCOCARRY_WPG_PHASE_WORKSPACES=${COCARRY_BOARD_WPG_SLOTS}")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-specs=nano.specs -specs=nosys.specs -Wl,--gc-sections -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc,--wrap=_malloc_r,--wrap=_free_r,--wrap=_calloc_r,--wrap=_realloc_r")
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)

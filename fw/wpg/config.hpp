@@ -34,8 +34,12 @@ inline constexpr int kZmpRows = 2 * kHorizon;             ///< eq. 13-14, local 
 /// the tick at offset i of the period reuses the factorisation of the tick one period earlier
 /// (a g / bounds-only warm start). 8 = the default 0.8 s step on the 100 ms grid; a step period
 /// of P samples uses P slots when P <= kPhaseWorkspaces, else one slot (refactorise on change).
-/// Memory: one qp::Workspace plus one H and C copy per slot (see docs/wpg.md).
-inline constexpr int kPhaseWorkspaces = 16;
+/// Memory: one qp::Workspace plus one H and C copy per slot (see docs/wpg.md). A board with less
+/// RAM sets COCARRY_WPG_PHASE_WORKSPACES for the whole build (docs/board.md: 1 on a 2 MiB board).
+#ifndef COCARRY_WPG_PHASE_WORKSPACES
+#define COCARRY_WPG_PHASE_WORKSPACES 16
+#endif
+inline constexpr int kPhaseWorkspaces = COCARRY_WPG_PHASE_WORKSPACES;
 static_assert(kPhaseWorkspaces >= 1, "at least one solver workspace");
 
 }  // namespace cocarry::wpg

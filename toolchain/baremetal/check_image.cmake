@@ -1,4 +1,4 @@
-# cmake -DNM=<nm> -DIMAGE=<elf> -P check_image.cmake
+# cmake -DNM=<nm> -DIMAGE=<elf> -P check_image.cmake   (sizes and stack: image_report.py)
 # Second line of defence after the link itself: the linked image must contain no allocator, no
 # sbrk and no C++ exception runtime (a symbol defined under one of these names means some code
 # path found a way around the --wrap heap trap).
@@ -17,15 +17,3 @@ if(bad)
   message(FATAL_ERROR "cocarry heap trap: ${IMAGE} defines ${bad}: see its .map file for who pulled them in")
 endif()
 message(STATUS "cocarry heap trap: no allocator, sbrk or exception runtime in ${IMAGE}")
-
-# Size report: the image (ROM = text + data, RAM = data + bss incl. 64 KiB stack), then what
-# each firmware library contributes (text/data/bss summed over its objects, before linking).
-execute_process(COMMAND ${SIZE} ${IMAGE} OUTPUT_VARIABLE image_size)
-message("cocarry cortex-r5 link-test image size (arm-none-eabi-size):\n${image_size}")
-string(REPLACE "|" ";" LIBS "${LIBS}")
-foreach(lib ${LIBS})
-  execute_process(COMMAND ${SIZE} -t ${lib} OUTPUT_VARIABLE lib_size)
-  string(REGEX MATCH "[^\n]*\\(TOTALS\\)" totals "${lib_size}")
-  get_filename_component(name ${lib} NAME)
-  message("  ${totals}  <- ${name}")
-endforeach()

@@ -1,13 +1,10 @@
-/* Memory map of the cocarry Cortex-R5 link-test image: program in ROM (flash / TCM image), data
- * and stack in RAM. Sizes are generous (a board port sets its own): the point of the image is
- * that the firmware links with no OS, no heap, no exceptions, and that its size is reported. */
+/* The cocarry Cortex-R5 image: program and constants in ROM, every static (.data, .bss) in RAM,
+ * the stack in its own region. The regions come from the board file (boards/<board>/board.cmake ->
+ * cocarry_memory.ld, generated next to the image): statics that do not fit are a link error
+ * ("region `RAM' overflowed"), as is a program that does not fit ROM. */
 ENTRY(cocarry_reset)
 
-MEMORY
-{
-  ROM (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
-  RAM (rwx) : ORIGIN = 0x80000000, LENGTH = 16M
-}
+INCLUDE cocarry_memory.ld
 
 SECTIONS
 {
@@ -54,9 +51,10 @@ SECTIONS
   } > RAM
 
   .stack (NOLOAD) : ALIGN(8) {
-    . += 0x10000;
+    __stack_limit = .;
+    . += LENGTH(STACK);
     __stack_top = .;
-  } > RAM
+  } > STACK
 
   /* No heap: nothing is placed after the stack and no sbrk symbol (`end`) is defined, so even
    * an unwrapped allocator would fail to link. */

@@ -1,55 +1,40 @@
-// Link-test image main: exercises fw/core and the cyclic executive (fw/exec) on the target so
-// that their code is known to run without an OS or heap. Every firmware library of the build is
-// linked in whole (COCARRY_BAREMETAL_LIBS, --whole-archive, no section GC), so any heap,
-// exception or OS dependency anywhere in the firmware is a link error of this image.
-#include <cstdint>
-
-#include "fw/core/fixed_point.hpp"
-#include "fw/core/perf_counter.hpp"
-#include "fw/core/spatial.hpp"
-#include "fw/core/spsc_ring.hpp"
-#include "fw/core/static_vector.hpp"
+// The bare-metal controller image: the real controller (fw/app Controller<Board, double>) on the
+// board chosen by the board file (board_config.hpp from boards/<board>/), driven frame by frame by
+// the cyclic executive. Every static is placed by the board's memory map (cocarry_memory.ld): the
+// controller with its WPG plan slots, the board and the executive are statics here, so their size
+// is what the link checks against RAM. Every firmware library is also linked in whole
+// (--whole-archive, no section GC): a heap, exception or OS dependency anywhere is a link error.
+#include "board_config.hpp"
+#include "fw/app/controller.hpp"
 #include "fw/exec/executive.hpp"
+#include "fw/exec/lockstep_driver.hpp"
 #include "fw/exec/simulated_clock.hpp"
 
-namespace {
-cocarry::core::SpscRing<std::uint32_t, 16> g_ring;
-cocarry::core::PerfCounter g_counter("linktest", cocarry::core::Nanoseconds::from_millis(5));
-volatile std::int64_t g_sink;
+extern "C" [[noreturn]] void cocarry_trap();
 
-// One major frame of the controller's frame table on the target, a simulated 40 us per task.
-struct LinktestApp {
-  cocarry::exec::SimulatedClock* clock;
-  cocarry::Status run_task(cocarry::exec::TaskId, const cocarry::exec::FrameContext&) {
-    clock->advance(cocarry::core::Nanoseconds::from_micros(40));
-    return cocarry::Status::kOk;
-  }
-  void enter_safe_stop(cocarry::exec::SafeStopReason) {}
-};
-cocarry::exec::SimulatedClock g_clock;
-cocarry::exec::Executive<cocarry::exec::SimulatedClock> g_exec;
+namespace {
+using Board = cocarry::board::Board;
+using Controller = cocarry::app::Controller<Board, double>;
+using Clock = cocarry::exec::SimulatedClock;
+
+Board g_board(cocarry::board::kIob);
+Controller g_controller;
+// The executive's time base is the board's frame signal (the frame count x 5 ms); a board with a
+// hardware timer gives the executive a Clock whose now() reads it.
+Clock g_clock;
+cocarry::exec::Executive<Clock> g_exec;
+volatile cocarry::Status g_last_status = cocarry::Status::kNotReady;
 }  // namespace
 
 int main() {
-  using cocarry::core::Fixed64;
-  const Fixed64 r = sqrt(Fixed64(2) * Fixed64(8)) / Fixed64(3);
-  cocarry::core::StaticVector<double, 4> v;
-  (void)v.push_back(1.5);
-  const cocarry::core::Transform<double> X{cocarry::core::so3_exp(cocarry::core::Vector3<double>(0.1, 0.2, 0.3)),
-                                           cocarry::core::Vector3<double>(1.0, 0.0, 0.0)};
-  const cocarry::core::Motion<double> m = X.act(cocarry::core::Motion<double>{});
-  (void)g_ring.push(7u);
-  std::uint32_t out = 0;
-  (void)g_ring.pop(out);
-  g_counter.record(cocarry::core::Nanoseconds(1200));
-  LinktestApp app{&g_clock};
-  if (ok(g_exec.configure(cocarry::exec::kControllerFrameTable, cocarry::exec::kControllerFrameTableSize,
-                          cocarry::exec::ExecSettings{}, g_clock))) {
-    for (std::uint32_t i = 0; i < cocarry::exec::kMinorPerMajor; ++i) {
-      (void)g_exec.run_frame(app, cocarry::core::TickCounter(g_exec.ticks()).start());
-      g_clock.advance(cocarry::core::Nanoseconds::from_millis(4));
-    }
-  }
-  g_sink = static_cast<std::int64_t>(g_exec.ticks()) + r.raw() + static_cast<std::int64_t>(v[0] + m.v.norm()) + out + static_cast<std::int64_t>(g_counter.count());
-  return 0;
+  using cocarry::ok;
+  g_last_status = g_board.open();
+  if (!ok(g_last_status)) cocarry_trap();
+  g_last_status = g_controller.init(g_board);
+  if (!ok(g_last_status)) cocarry_trap();
+  g_last_status = g_exec.configure(cocarry::exec::kControllerFrameTable, cocarry::exec::kControllerFrameTableSize,
+                                   cocarry::exec::ExecSettings{}, g_clock);
+  if (!ok(g_last_status)) cocarry_trap();
+  cocarry::exec::LockstepDriver<Board, Clock> driver(g_board, g_exec, g_clock);
+  for (;;) g_last_status = driver.step(g_controller).status;
 }

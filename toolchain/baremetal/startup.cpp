@@ -73,3 +73,9 @@ void __cxa_pure_virtual() { cocarry_trap(); }
 void __cxa_deleted_virtual() { cocarry_trap(); }
 void abort() { cocarry_trap(); }
 }
+
+// Deleting destructors of classes with a virtual destructor (e.g. the WPG's force predictors)
+// reference operator delete although no firmware object is ever deleted: nothing is allocated
+// (operator new stays a link error through the wrapped allocator). A call is a firmware bug: trap.
+void operator delete(void*) noexcept { cocarry_trap(); }
+void operator delete(void*, unsigned int) noexcept { cocarry_trap(); }
