@@ -113,3 +113,7 @@ add_test(NAME r5_heap_is_a_link_error
           -DMAP_DIR=${CMAKE_CURRENT_BINARY_DIR}/map
           -P ${CMAKE_CURRENT_SOURCE_DIR}/heap_trap_selftest.cmake)
 set_tests_properties(r5_heap_is_a_link_error PROPERTIES LABELS unit)
+# The stack analysis of the image report on a hand-made call graph (depths computed by hand).
+add_test(NAME r5_stack_report_selftest
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/image_report.py --selftest ${CMAKE_CURRENT_BINARY_DIR}/report_selftest)
+set_tests_properties(r5_stack_report_selftest PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "5 of 5 checks passed")

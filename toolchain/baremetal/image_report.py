@@ -151,7 +151,46 @@ def depth_of(root, nodes, edges):
     return d, path, caveats
 
 
+def selftest(tmp):
+    """The depth analysis on a hand-made call graph (expected values computed by hand)."""
+    os.makedirs(tmp, exist_ok=True)
+    g1 = os.path.join(tmp, "a.ci")
+    g2 = os.path.join(tmp, "b.ci")
+    with open(g1, "w") as f:
+        f.write('graph: { title: "a.cpp"\n'
+                'node: { title: "a.cpp:main" label: "int main()\\na.cpp:1:5\\n16 bytes (static)" }\n'
+                'node: { title: "a.cpp:_Z1av" label: "void a()\\na.cpp:2:6\\n32 bytes (static)" }\n'
+                'node: { title: "_Z1bv" label: "void b()\\nb.cpp:1:6" shape : ellipse }\n'
+                'node: { title: "_ZN1SC1Ev" label: "S::S()\\nb.cpp:3:1" shape : ellipse }\n'
+                'edge: { sourcename: "a.cpp:main" targetname: "a.cpp:_Z1av" label: "a.cpp:1:20" }\n'
+                'edge: { sourcename: "a.cpp:_Z1av" targetname: "_Z1bv" label: "a.cpp:2:20" }\n'
+                'edge: { sourcename: "a.cpp:main" targetname: "_ZN1SC1Ev" label: "a.cpp:1:30" }\n'
+                'edge: { sourcename: "a.cpp:main" targetname: "__indirect_call" label: "a.cpp:1:40" }\n}\n')
+    with open(g2, "w") as f:
+        f.write('graph: { title: "b.cpp"\n'
+                'node: { title: "b.cpp:_Z1bv" label: "void b()\\nb.cpp:1:6\\n64 bytes (static)" }\n'
+                'node: { title: "b.cpp:_ZN1SC2Ev" label: "S::S()\\nb.cpp:3:1\\n200 bytes (static)" }\n'
+                'node: { title: "b.cpp:_Z1rv" label: "void r()\\nb.cpp:5:6\\n8 bytes (static)" }\n'
+                'edge: { sourcename: "b.cpp:_Z1rv" targetname: "b.cpp:_Z1rv" label: "b.cpp:5:20" }\n}\n')
+    nodes, edges = parse_ci([g1, g2])
+    d, path, cav = depth_of("main", nodes, edges)
+    checks = [
+        (d == 216, f"depth(main) = 16 + 200 (S::S through its C2 alias) = 216, got {d}"),
+        (path[:1] == ["main"], f"path starts at main: {path}"),
+        (depth_of("_Z1av", nodes, edges)[0] == 96, "depth(a) = 32 + 64 = 96 across objects"),
+        (bool(cav["indirect"]), "the indirect call is reported"),
+        (depth_of("_Z1rv", nodes, edges)[2]["recursion"] == {"_Z1rv"}, "recursion is reported"),
+    ]
+    bad = [m for ok_, m in checks if not ok_]
+    for m in bad:
+        print("FAIL:", m)
+    print(f"image_report selftest: {len(checks) - len(bad)} of {len(checks)} checks passed")
+    return 1 if bad else 0
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--selftest":
+        return selftest(sys.argv[2])
     ap = argparse.ArgumentParser()
     ap.add_argument("--size", required=True)
     ap.add_argument("--image", required=True)
