@@ -1,5 +1,5 @@
 #pragma once
-// HRP-4's bus: 34 joint drivers (legs 2x6, arms 2x7, hands 2x2, chest 2, neck 2), 4 six-axis F/T
+// HRP-4's joints and sensors: 34 joint drivers (legs 2x6, arms 2x7, hands 2x2, chest 2, neck 2), 4 six-axis F/T
 // sensors (ankles, wrists) and the pelvis IMU.
 //
 // HRP-4's real data (limits, gear ratios, encoder resolutions, offsets) is proprietary. The values
