@@ -11,7 +11,7 @@
 
 #include <dds/dds.h>
 
-#include "boards/hrp4/bus/link.hpp"
+#include "boards/bus/link.hpp"
 #include "boards/sil/udp_link.hpp"
 #include "fw/comm/domain.hpp"
 #include "sil.h"
@@ -37,7 +37,7 @@ class SilDdsEnd {
 };
 
 /// Controller end (a SilBoard in the firmware process).
-class DdsBusPort final : public hrp4::BusPort {
+class DdsBusPort final : public bus::BusPort {
  public:
   /// timeout: how long wait_next_frame() waits for the plant. Waits up to peer_timeout for it.
   Status open(const DomainConfig& c, hal::Nanoseconds timeout, hal::Nanoseconds peer_timeout, std::string* reason);
@@ -63,7 +63,7 @@ class DdsBusPort final : public hrp4::BusPort {
 };
 
 /// Plant end (a sil::PlantPort in the plant process).
-class DdsPlantLink final : public hrp4::FrameLink {
+class DdsPlantLink final : public bus::FrameLink {
  public:
   Status open(const DomainConfig& c, hal::Nanoseconds peer_timeout, std::string* reason);
   Status send(const std::uint8_t* f, std::size_t n) override { return end_.queue(f, n); }

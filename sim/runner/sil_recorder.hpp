@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "boards/hrp4/bus/link.hpp"
+#include "boards/bus/link.hpp"
 #include "fw/app/controller.hpp"
 #include "sim/runner/firmware_loop.hpp"
 
@@ -58,9 +58,9 @@ class SilRecorder {
 
 /// A BusPort that forwards to `inner` and logs each call to the attached recorder (none: a
 /// plain pass-through).
-class RecordingPort final : public hrp4::BusPort {
+class RecordingPort final : public bus::BusPort {
  public:
-  explicit RecordingPort(hrp4::BusPort& inner) : inner_(inner) {}
+  explicit RecordingPort(bus::BusPort& inner) : inner_(inner) {}
   void attach(SilRecorder* r) { rec_ = r; }
 
   Status send(const std::uint8_t* frame, std::size_t n) override {
@@ -90,7 +90,7 @@ class RecordingPort final : public hrp4::BusPort {
   }
 
  private:
-  hrp4::BusPort& inner_;
+  bus::BusPort& inner_;
   SilRecorder* rec_ = nullptr;
 };
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "boards/hrp4/bus/link.hpp"
+#include "boards/bus/link.hpp"
 #include "boards/sil/sil_board.hpp"
 #include "fw/app/controller.hpp"
 #include "fw/exec/lockstep_driver.hpp"
@@ -66,7 +66,7 @@ struct ReplayCheck {
 };
 
 /// The board side of the replay: BusPort calls answered from the recording.
-class ReplayPort final : public hrp4::BusPort {
+class ReplayPort final : public bus::BusPort {
  public:
   ReplayPort(RecordReader& r, ReplayCheck& c) : r_(r), check_(c) {
     sent_.reserve(kSentCapacity);

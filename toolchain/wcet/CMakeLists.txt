@@ -17,7 +17,7 @@ target_link_libraries(cocarry-wcet PRIVATE cocarry_sil_record cocarry_exec_realt
 find_program(COCARRY_VALGRIND valgrind)
 find_program(COCARRY_CALLGRIND_ANNOTATE callgrind_annotate)
 set(_count_libs cocarry_core cocarry_qp cocarry_model cocarry_wpg cocarry_estim cocarry_estim_robot cocarry_wbc
-    cocarry_fsm cocarry_exec cocarry_exec_realtime cocarry_hrp4 cocarry_sil cocarry_sil_record cocarry_hostio)
+    cocarry_fsm cocarry_exec cocarry_exec_realtime cocarry_bus cocarry_sil cocarry_sil_record cocarry_hostio)
 set(_count_sources)
 foreach(lib ${_count_libs})
   if(NOT TARGET ${lib})
