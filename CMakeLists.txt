@@ -10,15 +10,16 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# ccache where installed: rebuilds of a second worktree or a clean build dir hit the cache.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(CocarryTarget)      # COCARRY_TARGET: host | linux-cross | bare-metal
+# ccache where installed: rebuilds of a second worktree or a clean build dir hit the cache. Not
+# for bare metal: the image report reads -fstack-usage / -fcallgraph-info side files, which a
+# cache hit does not produce.
 find_program(COCARRY_CCACHE ccache)
-if(COCARRY_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+if(COCARRY_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER AND NOT COCARRY_TARGET STREQUAL "bare-metal")
   set(CMAKE_C_COMPILER_LAUNCHER ${COCARRY_CCACHE})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${COCARRY_CCACHE})
 endif()
-
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-include(CocarryTarget)      # COCARRY_TARGET: host | linux-cross | bare-metal
 include(CocarryHelpers)     # cocarry_firmware_library, cocarry_add_test, cocarry_add_benchmark
 include(CocarryDependencies)
 

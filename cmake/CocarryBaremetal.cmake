@@ -5,6 +5,9 @@
 # the end of the top-level CMakeLists, so it sees every component regardless of directory order.
 if(COCARRY_TARGET STREQUAL "bare-metal" AND EXISTS ${PROJECT_SOURCE_DIR}/toolchain/baremetal/CMakeLists.txt)
   enable_testing()  # link-level tests of the image (nothing runs on the target)
+  # The board file's firmware configuration (read by the toolchain file) for every target; a
+  # compile definition, not a CMAKE_CXX_FLAGS_INIT entry, so an existing build folder follows it.
+  add_compile_definitions(COCARRY_WPG_PHASE_WORKSPACES=${COCARRY_BOARD_WPG_SLOTS})
   add_subdirectory(${PROJECT_SOURCE_DIR}/toolchain/baremetal ${PROJECT_BINARY_DIR}/baremetal)
   cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL cocarry_link_baremetal_image)
 endif()

@@ -23,7 +23,7 @@ include("${COCARRY_BOARD}")
 list(APPEND CMAKE_TRY_COMPILE_PLATFORM_VARIABLES COCARRY_BOARD)
 # -fstack-usage + -fcallgraph-info=su: per-function stack frames and the call graph (.su, .ci next
 # to each object), from which the image report computes the worst stack depth per task.
-set(CMAKE_CXX_FLAGS_INIT "${_r5_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fstack-usage -fcallgraph-info=su -DCOCARRY_WPG_PHASE_WORKSPACES=${COCARRY_BOARD_WPG_SLOTS}")
+set(CMAKE_CXX_FLAGS_INIT "${_r5_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fstack-usage -fcallgraph-info=su")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-specs=nano.specs -specs=nosys.specs -Wl,--gc-sections -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc,--wrap=_malloc_r,--wrap=_free_r,--wrap=_calloc_r,--wrap=_realloc_r")
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)

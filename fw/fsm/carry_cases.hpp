@@ -75,7 +75,7 @@ struct CarryCase {
   HandVariant default_variant;
   bool weight_on_wrists;            ///< the wrist F/T see the robot's share of the weight (lift guard)
   double lift_height;               ///< [m] object raised by this much in "hold while lifting" (eq. 48)
-  double typical_half_extents[3];   ///< [m] SCENARIOS.md's suggested object (documentation, tests)
+  double typical_half_extents[3];   ///< [m] a typical object of the case (documentation, tests)
   double typical_height;            ///< [m] height of O's origin when that object rests (idem)
   StanceSpec robot_stance;
   StanceSpec partner_stance;
@@ -101,7 +101,7 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
       {}, {}},
      2},
     // pipe-shoulder: far, front-back, body; beam on the right shoulder, steadied by the right hand
-    // (one-handed, SCENARIOS.md) or both hands in front of the shoulder. The robot leads facing
+    // (one-handed) or both hands in front of the shoulder. The robot leads facing
     // away from the partner (back-facing: the better leader, Sect. 2.1.3).
     {CaseId::kPipeShoulder, "pipe_shoulder", RelativeTranslation::kFar, Facing::kBack, Facing::kFront,
      GraspType::kBody, Role::kLeader, kBothVariants, HandVariant::kOneHanded, false, 0.05, {1.25, 0.06, 0.06}, 1.31,

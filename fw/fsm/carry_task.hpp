@@ -31,7 +31,7 @@ struct CarryTask {
   }
 };
 
-/// A case with its default variant and role and SCENARIOS.md's suggested object.
+/// A case with its default variant and role and a typical object of the case.
 inline CarryTask default_task(CaseId id) {
   const CarryCase& c = carry_case(id);
   CarryTask t;

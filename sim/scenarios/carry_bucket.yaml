@@ -1,4 +1,4 @@
-# Carrying FSM, bucket case (near, side-side, hand grasp; SCENARIOS.md: 0.3 m diameter, 6 kg,
+# Carrying FSM, bucket case (near, side-side, hand grasp; typical object: 0.3 m diameter, 6 kg,
 # handle at 0.7 m), the robot following as in the spec's experiments. The bucket stands on the
 # floor 1 m to the robot's left-front; the robot walks and turns to stand beside it (heading +y),
 # takes its half of the shared handle with the right hand (SIL gripper within 12 mm), lifts with

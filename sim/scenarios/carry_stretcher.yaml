@@ -1,4 +1,4 @@
-# Carrying FSM, stretcher case (far, front-back, hand grasp; SCENARIOS.md: 2.0 x 0.6 m, 8 kg,
+# Carrying FSM, stretcher case (far, front-back, hand grasp; typical object: 2.0 x 0.6 m, 8 kg,
 # handles at 0.8 m), the robot following as in the spec's Fig. 12. The stretcher rests on a bench
 # (a stand that touches the object only); the robot walks to its rear end, grasps both rear handles
 # (SIL gripper within 12 mm), lifts with the partner, then follows the partner, who walks 0.1 m/s

@@ -1,4 +1,4 @@
-# Carrying FSM, table case (far, front-front, hand grasp; SCENARIOS.md: 1.2 x 0.7 m top, 0.75 m
+# Carrying FSM, table case (far, front-front, hand grasp; typical object: 1.2 x 0.7 m top, 0.75 m
 # high, 10 kg), the robot leading. The table rests on its legs 1.6 m in front of the robot; the
 # partner stands across it. The firmware's FSM (controller.carry) walks the robot to its stance,
 # puts both hands on the near short edge (pregrasp, squeeze: the SIL gripper closes when a palm is

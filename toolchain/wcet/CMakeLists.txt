@@ -11,7 +11,7 @@ target_link_libraries(cocarry-wcet PRIVATE cocarry_sil_record cocarry_exec_realt
 
 # cocarry-wcet-count: the same tool and the firmware it replays, compiled again for x86-64-v3
 # (AVX2): valgrind 3.19 stops with SIGILL on the AVX-512 code of the host preset's -march=native
-# (FACTS.md). Eigen keeps its 64-byte alignment so the recorded settings keep their layout.
+# (see docs/timing.md). Eigen keeps its 64-byte alignment so the recorded settings keep their layout.
 # Callgrind counts this build's instructions: a deterministic regression measure of the firmware's
 # code, not the board's cycle count (docs/timing.md).
 find_program(COCARRY_VALGRIND valgrind)
