@@ -23,13 +23,8 @@ endif()
 include(CocarryHelpers)     # cocarry_firmware_library, cocarry_add_test, cocarry_add_benchmark
 include(CocarryDependencies)
 
-# Components. A bare-metal build compiles only what runs without an OS.
-option(COCARRY_BUILD_TESTS "Build the unit and property tests" ${COCARRY_IS_NOT_BARE_METAL})
-option(COCARRY_BUILD_BENCHMARKS "Build the Google Benchmark timing programs" ${COCARRY_IS_HOST})
-option(COCARRY_BUILD_TOOLCHAIN "Build the host tools (model compiler)" ${COCARRY_IS_HOST})
-option(COCARRY_BUILD_SIM "Build the Bullet SIL plant" ${COCARRY_IS_HOST})
-option(COCARRY_BUILD_COMM "Build the Cyclone DDS bridge" ${COCARRY_IS_HOST})
-
+# Components: the COCARRY_BUILD_* switches are declared in cmake/CocarryTarget.cmake. A
+# bare-metal build compiles only what runs without an OS.
 if(COCARRY_BUILD_TESTS)
   enable_testing()
 endif()

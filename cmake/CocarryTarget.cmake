@@ -16,10 +16,9 @@ endif()
 message(STATUS "cocarry target: ${COCARRY_TARGET} (${CMAKE_SYSTEM_PROCESSOR})")
 
 # Component switches. Declared here (before CocarryDependencies decides what to find) so that the
-# very first configure of a clean build dir sees them; the same option() lines in the top-level
-# CMakeLists.txt are then no-ops.
+# very first configure of a clean build dir sees them.
 option(COCARRY_BUILD_TESTS "Build the unit and property tests" ${COCARRY_IS_NOT_BARE_METAL})
 option(COCARRY_BUILD_BENCHMARKS "Build the Google Benchmark timing programs" ${COCARRY_IS_HOST})
 option(COCARRY_BUILD_TOOLCHAIN "Build the host tools (model compiler)" ${COCARRY_IS_HOST})
 option(COCARRY_BUILD_SIM "Build the Bullet SIL plant" ${COCARRY_IS_HOST})
-option(COCARRY_BUILD_COMM "Build the Cyclone DDS bridge" ${COCARRY_IS_HOST})
+option(COCARRY_BUILD_COMM "Build the Cyclone DDS bridge (host and Linux boards)" ${COCARRY_IS_NOT_BARE_METAL})

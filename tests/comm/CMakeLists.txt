@@ -14,27 +14,31 @@ if(TARGET test_comm_rt_separation)
     -Wl,--wrap=dds_write,--wrap=dds_take,--wrap=dds_return_loan,--wrap=dds_waitset_wait)
 endif()
 
-# ROS 2 twins: the subscriber knows only types written from the ROS 2 messages (ros2_msgs.idl)
-# and does not link fw/comm; the bridge runs in a helper process.
-find_package(CycloneDDS REQUIRED)  # imported targets are per directory
-if(COCARRY_BUILD_TESTS)
-  add_executable(comm_twin_publisher twin_publisher.cpp)
-  target_link_libraries(comm_twin_publisher PRIVATE cocarry_comm)
-  target_compile_options(comm_twin_publisher PRIVATE -Wall -Wextra)
-  idlc_generate(TARGET comm_test_ros2_msgs FILES ros2_msgs.idl DEFAULT_EXTENSIBILITY final)
-endif()
-cocarry_add_test(test_comm_ros2_twin SOURCES test_ros2_twin.cpp DEPS comm_test_ros2_msgs CycloneDDS::ddsc
-  LABELS "comm;host" TIMEOUT 60)
-if(TARGET test_comm_ros2_twin)
-  target_compile_definitions(test_comm_ros2_twin PRIVATE COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>")
-  add_dependencies(test_comm_ros2_twin comm_twin_publisher)
-endif()
+# The multi-process tests start their helper processes (publisher, cocarry-ctl) by path: host
+# only (a cross build's helpers would need the emulator as their launcher).
+if(COCARRY_IS_HOST)
+  # ROS 2 twins: the subscriber knows only types written from the ROS 2 messages (ros2_msgs.idl)
+  # and does not link fw/comm; the bridge runs in a helper process.
+  find_package(CycloneDDS REQUIRED)  # imported targets are per directory
+  if(COCARRY_BUILD_TESTS)
+    add_executable(comm_twin_publisher twin_publisher.cpp)
+    target_link_libraries(comm_twin_publisher PRIVATE cocarry_comm)
+    target_compile_options(comm_twin_publisher PRIVATE -Wall -Wextra)
+    idlc_generate(TARGET comm_test_ros2_msgs FILES ros2_msgs.idl DEFAULT_EXTENSIBILITY final)
+  endif()
+  cocarry_add_test(test_comm_ros2_twin SOURCES test_ros2_twin.cpp DEPS comm_test_ros2_msgs CycloneDDS::ddsc
+    LABELS "comm;host" TIMEOUT 60)
+  if(TARGET test_comm_ros2_twin)
+    target_compile_definitions(test_comm_ros2_twin PRIVATE COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>")
+    add_dependencies(test_comm_ros2_twin comm_twin_publisher)
+  endif()
 
-if(TARGET cocarry-ctl AND TARGET comm_twin_publisher)
-  cocarry_add_test(test_comm_ctl SOURCES test_ctl.cpp DEPS cocarry_comm LABELS "comm;host" TIMEOUT 120)
-  target_compile_definitions(test_comm_ctl PRIVATE COCARRY_CTL="$<TARGET_FILE:cocarry-ctl>"
-    COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>")
-  add_dependencies(test_comm_ctl cocarry-ctl comm_twin_publisher)
+  if(TARGET cocarry-ctl AND TARGET comm_twin_publisher)
+    cocarry_add_test(test_comm_ctl SOURCES test_ctl.cpp DEPS cocarry_comm LABELS "comm;host" TIMEOUT 120)
+    target_compile_definitions(test_comm_ctl PRIVATE COCARRY_CTL="$<TARGET_FILE:cocarry-ctl>"
+      COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>")
+    add_dependencies(test_comm_ctl cocarry-ctl comm_twin_publisher)
+  endif()
 endif()
 
 if(TARGET cocarry-plant AND TARGET cocarry-fw)
