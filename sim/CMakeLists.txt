@@ -47,6 +47,7 @@ cocarry_host_library(cocarry_sim_runner SOURCES
   runner/firmware_loop.cpp
   runner/support_polygon.cpp
   runner/firmware_metrics.cpp
+  runner/plant_bus.cpp
   runner/realtime_firmware.cpp
   DEPS cocarry_sim_plant cocarry_sil cocarry_app cocarry_sil_record cocarry_exec_realtime cocarry_hostio yaml-cpp)
 target_compile_definitions(cocarry_sim_runner PUBLIC COCARRY_SIM_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

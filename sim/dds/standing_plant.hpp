@@ -9,6 +9,7 @@
 
 #include "boards/sil/plant_port.hpp"
 #include "sim/plant/plant.hpp"
+#include "sim/runner/plant_bus.hpp"
 
 namespace cocarry::silrun {
 
@@ -27,8 +28,7 @@ class StandingPlant {
  private:
   StandingPlant() = default;
   std::unique_ptr<sim::Plant> plant_;
-  std::vector<int> bus_of_model_;  ///< bus index of each plant joint
-  sim::JointCommand servo_{};
+  sim::PlantBus bus_;  ///< bus commands -> servos, sensors -> bus frames
   sil::PlantCommands cmds_{};
   sil::PlantSensors sens_{};
 };

@@ -228,14 +228,7 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
   p.stand(r->q0_, sc.x, sc.y, sc.yaw);
   if (sc.gravity_compensation) r->compensation_ = std::make_unique<StaticCompensation>(p);
 
-  for (const auto& name : p.joint_names()) {
-    const int bus = sil::jvrc_bus_index(name.c_str());
-    if (bus < 0) {
-      error = "joint '" + name + "' is not on the JVRC-1 SIL bus";
-      return nullptr;
-    }
-    r->bus_of_model_.push_back(bus);
-  }
+  if (!r->plant_bus_.init(p, error)) return nullptr;
 
   if (sc.has_object) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -288,13 +281,6 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
   r->link_.set_plant_step(&Runner::plant_step, self);
   r->controller_ = [self](const hal::SensorFrame& in, double t, hal::CommandFrame& out) { self->posture_hold(in, t, out); };
 
-  const std::size_t nj = static_cast<std::size_t>(n);
-  r->servo_cmd_.q_ref.assign(nj, 0.0);
-  r->servo_cmd_.qd_ref.assign(nj, 0.0);
-  r->servo_cmd_.tau_ff.assign(nj, 0.0);
-  r->servo_cmd_.kp.assign(nj, 0.0);
-  r->servo_cmd_.kd.assign(nj, 0.0);
-  r->servo_cmd_.servo_on.assign(nj, 0);
   return r;
 }
 
@@ -333,46 +319,11 @@ void Runner::plant_step(void* self) { static_cast<Runner*>(self)->plant_frame();
 
 void Runner::plant_frame() {
   Plant& p = *plant_;
-  // 1. Commands from the bus -> servos (fingers are locked in the plant: their commands are ignored).
+  // 1. Commands from the bus -> servos, 2. five 1 ms plant steps, 3. sensors -> bus frames.
   port_.receive_commands(cmds_);
-  bool any = false;
-  for (std::size_t j = 0; j < bus_of_model_.size(); ++j) {
-    const sil::PlantJointCommand& c = cmds_.joints[bus_of_model_[j]];
-    if (!c.received) continue;
-    any = true;
-    const bool on = c.power_on && c.servo_on && c.mode != hal::ControlMode::kFree;
-    const bool position = c.mode == hal::ControlMode::kPosition;
-    servo_cmd_.q_ref[j] = c.q_ref;
-    servo_cmd_.qd_ref[j] = c.qdot_ref;
-    servo_cmd_.tau_ff[j] = c.tau_ff;
-    servo_cmd_.kp[j] = position ? c.kp : 0.0;
-    servo_cmd_.kd[j] = position ? c.kd : 0.0;
-    servo_cmd_.servo_on[j] = on ? 1 : 0;
-  }
-  if (any) p.command(servo_cmd_);
-  // 2. Five 1 ms plant steps.
+  plant_bus_.apply(cmds_, p);
   for (int k = 0; k < kStepsPerTick; ++k) p.step();
-  // 3. Sensors -> bus frames.
-  const SensorState& s = p.sensors();
-  for (int b = 0; b < sil::kJvrcBusJoints; ++b) {
-    sens_.joints[b] = sil::PlantJointState{};
-    sens_.joints[b].q = sil::kJvrcJointTable[b].hold_position;
-  }
-  for (std::size_t j = 0; j < bus_of_model_.size(); ++j) {
-    sil::PlantJointState& js = sens_.joints[bus_of_model_[j]];
-    js.q = s.q[j];
-    js.qdot = s.qd[j];
-    js.tau = s.tau[j];
-  }
-  for (int k = 0; k < kNumFt; ++k)
-    for (int i = 0; i < 3; ++i) {
-      sens_.ft[k][i] = s.ft[static_cast<std::size_t>(k)].f(i);
-      sens_.ft[k][3 + i] = s.ft[static_cast<std::size_t>(k)].n(i);
-    }
-  for (int i = 0; i < 3; ++i) {
-    sens_.gyro[i] = s.gyro(i);
-    sens_.accel[i] = s.accel(i);
-  }
+  plant_bus_.sense(p, sens_);
   port_.send_sensors(sens_);
 }
 

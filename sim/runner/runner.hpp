@@ -22,6 +22,7 @@
 #include "sim/plant/plant.hpp"
 #include "sim/runner/firmware_loop.hpp"
 #include "sim/runner/firmware_metrics.hpp"
+#include "sim/runner/plant_bus.hpp"
 #include "sim/runner/run_log.hpp"
 #include "sim/runner/scenario.hpp"
 #include "sim/runner/realtime_firmware.hpp"
@@ -207,7 +208,6 @@ class Runner {
   CarryFigures carry_;
   std::string grasp_message_;
   std::vector<double> q0_, q_target_;
-  std::vector<int> bus_of_model_;
   Controller controller_;
   std::unique_ptr<FirmwareLoop> firmware_;
   std::vector<ModeEvent> mode_events_;  ///< the firmware's timed mode requests (recorded in the header)
@@ -225,7 +225,7 @@ class Runner {
   sil::PlantSensors sens_;
   hal::SensorFrame frame_;
   hal::CommandFrame cmd_;
-  JointCommand servo_cmd_;
+  PlantBus plant_bus_;  ///< bus commands -> servos, sensors -> bus frames
 };
 
 }  // namespace cocarry::sim
