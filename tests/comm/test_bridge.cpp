@@ -14,6 +14,7 @@
 #include "cocarry.h"
 #include "fw/comm/bridge.hpp"
 #include "fw/comm/events.hpp"
+#include "tests/comm/command_sample.hpp"
 #include "tests/comm/dds_test_env.hpp"
 
 using namespace cocarry;
@@ -80,13 +81,6 @@ app::TelemetryRecord sample_record(std::uint64_t tick) {
   return r;
 }
 
-cocarry_comm_Command command(std::uint64_t seq, app::CommandKind k) {
-  cocarry_comm_Command c{};
-  c.seq = seq;
-  c.kind = static_cast<std::uint8_t>(k);
-  return c;
-}
-
 }  // namespace
 
 TEST(CommBridge, TelemetryRecordArrivesWithItsValues) {
@@ -140,18 +134,18 @@ TEST(CommBridge, CommandsAreValidatedAndRejectionsExplained) {
   ASSERT_TRUE(cocarry::testing::wait_matched(w, 1, 3000ms));
   ASSERT_TRUE(cocarry::testing::wait_reader_matched(ev, 1, 3000ms));
 
-  cocarry_comm_Command good = command(1, app::CommandKind::kMode);
+  cocarry_comm_Command good = cocarry::testing::command_sample(1, app::CommandKind::kMode);
   good.behaviour = static_cast<std::uint8_t>(app::Behaviour::kLead);
   good.vx = 0.1;
-  cocarry_comm_Command nan = command(2, app::CommandKind::kMode);
+  cocarry_comm_Command nan = cocarry::testing::command_sample(2, app::CommandKind::kMode);
   nan.behaviour = good.behaviour;
   nan.vy = std::numeric_limits<double>::quiet_NaN();
   cocarry_comm_Command fast = good;
   fast.seq = 3;
   fast.vx = 1.0;
-  const cocarry_comm_Command unknown = command(4, static_cast<app::CommandKind>(99));
-  const cocarry_comm_Command replay = command(1, app::CommandKind::kStop);
-  const cocarry_comm_Command start = command(5, app::CommandKind::kStart);
+  const cocarry_comm_Command unknown = cocarry::testing::command_sample(4, static_cast<app::CommandKind>(99));
+  const cocarry_comm_Command replay = cocarry::testing::command_sample(1, app::CommandKind::kStop);
+  const cocarry_comm_Command start = cocarry::testing::command_sample(5, app::CommandKind::kStart);
   const cocarry_comm_Command* all[] = {&good, &nan, &fast, &unknown, &replay, &start};
   for (const cocarry_comm_Command* c : all) {
     ASSERT_EQ(dds_write(w, c), DDS_RETCODE_OK);
@@ -204,7 +198,7 @@ TEST(CommBridge, TooFrequentCommandsAreRejected) {
   Rig rig(s);
   const dds_entity_t w = cocarry::testing::make_writer(rig.pp, &cocarry_comm_Command_desc, topic_name(Topic::kCommand), Topic::kCommand);
   ASSERT_TRUE(cocarry::testing::wait_matched(w, 1, 3000ms));
-  const cocarry_comm_Command a = command(1, app::CommandKind::kStop), b = command(2, app::CommandKind::kStop);
+  const cocarry_comm_Command a = cocarry::testing::command_sample(1, app::CommandKind::kStop), b = cocarry::testing::command_sample(2, app::CommandKind::kStop);
   ASSERT_EQ(dds_write(w, &a), DDS_RETCODE_OK);
   ASSERT_EQ(dds_write(w, &b), DDS_RETCODE_OK);
   ASSERT_TRUE(rig.poll_until([&] { return rig.bridge->stats().commands_accepted + rig.bridge->stats().commands_rejected == 2; }));
@@ -230,7 +224,7 @@ TEST(CommBridge, OverflowsAreCountedAndReported) {
   const std::uint64_t bursts[2][2] = {{1, 8}, {9, app::kCommandCapacity + 1}};
   for (const auto& b : bursts) {
     for (std::uint64_t q = b[0]; q <= b[1]; ++q) {
-      const cocarry_comm_Command c = command(q, app::CommandKind::kStop);
+      const cocarry_comm_Command c = cocarry::testing::command_sample(q, app::CommandKind::kStop);
       ASSERT_EQ(dds_write(w, &c), DDS_RETCODE_OK);
     }
     ASSERT_TRUE(rig.poll_until([&] {

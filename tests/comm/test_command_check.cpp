@@ -8,6 +8,7 @@
 
 #include "cocarry.h"
 #include "fw/comm/command_check.hpp"
+#include "tests/comm/command_sample.hpp"
 
 using namespace cocarry;
 using namespace cocarry::comm;
@@ -24,13 +25,6 @@ cocarry_comm_Command mode(std::uint64_t seq, std::uint8_t behaviour, double vx, 
   c.vx = vx;
   c.vy = vy;
   c.yaw_rate = yaw;
-  return c;
-}
-
-cocarry_comm_Command of_kind(std::uint64_t seq, app::CommandKind k) {
-  cocarry_comm_Command c{};
-  c.seq = seq;
-  c.kind = static_cast<std::uint8_t>(k);
   return c;
 }
 
@@ -60,11 +54,11 @@ TEST(CommandCheck, MalformedSamplesAreRefusedWithTheirReason) {
     cocarry_comm_Command c;
     Reject want;
   };
-  cocarry_comm_Command bad_role = of_kind(1, app::CommandKind::kRole);
+  cocarry_comm_Command bad_role = cocarry::testing::command_sample(1, app::CommandKind::kRole);
   bad_role.role = 2;  // CommandRole has leader 0, follower 1
   const Case cases[] = {
-      {of_kind(1, static_cast<app::CommandKind>(7)), Reject::kUnknownKind},  // kCount
-      {of_kind(1, static_cast<app::CommandKind>(255)), Reject::kUnknownKind},
+      {cocarry::testing::command_sample(1, static_cast<app::CommandKind>(7)), Reject::kUnknownKind},  // kCount
+      {cocarry::testing::command_sample(1, static_cast<app::CommandKind>(255)), Reject::kUnknownKind},
       {mode(1, 3, 0.0), Reject::kUnknownBehaviour},
       {mode(1, 200, 0.0), Reject::kUnknownBehaviour},
       {bad_role, Reject::kUnknownRole},
@@ -88,26 +82,26 @@ TEST(CommandCheck, MalformedSamplesAreRefusedWithTheirReason) {
 
 TEST(CommandCheck, SequenceMustIncrease) {
   CommandCheck chk(app::ModeLimits{}, 0);
-  ASSERT_EQ(chk.check(of_kind(10, app::CommandKind::kStop), 0).reject, Reject::kNone);
-  EXPECT_EQ(chk.check(of_kind(10, app::CommandKind::kStop), 1).reject, Reject::kWrongSequence);  // replay
-  EXPECT_EQ(chk.check(of_kind(9, app::CommandKind::kStop), 2).reject, Reject::kWrongSequence);   // older
+  ASSERT_EQ(chk.check(cocarry::testing::command_sample(10, app::CommandKind::kStop), 0).reject, Reject::kNone);
+  EXPECT_EQ(chk.check(cocarry::testing::command_sample(10, app::CommandKind::kStop), 1).reject, Reject::kWrongSequence);  // replay
+  EXPECT_EQ(chk.check(cocarry::testing::command_sample(9, app::CommandKind::kStop), 2).reject, Reject::kWrongSequence);   // older
   EXPECT_EQ(chk.last_sequence(), 10u);
-  EXPECT_EQ(chk.check(of_kind(11, app::CommandKind::kStop), 3).reject, Reject::kNone);
+  EXPECT_EQ(chk.check(cocarry::testing::command_sample(11, app::CommandKind::kStop), 3).reject, Reject::kNone);
 }
 
 TEST(CommandCheck, TooFrequentIsRefusedUntilTheIntervalPassed) {
   CommandCheck chk(app::ModeLimits{}, 20 * kMs);
-  ASSERT_EQ(chk.check(of_kind(1, app::CommandKind::kStart), 100 * kMs).reject, Reject::kNone);
-  const CheckResult r = chk.check(of_kind(2, app::CommandKind::kPlace), 119 * kMs);
+  ASSERT_EQ(chk.check(cocarry::testing::command_sample(1, app::CommandKind::kStart), 100 * kMs).reject, Reject::kNone);
+  const CheckResult r = chk.check(cocarry::testing::command_sample(2, app::CommandKind::kPlace), 119 * kMs);
   EXPECT_EQ(r.reject, Reject::kTooFrequent) << r.reason;
   // The refused one did not restart the interval nor take its sequence number.
-  EXPECT_EQ(chk.check(of_kind(2, app::CommandKind::kPlace), 120 * kMs).reject, Reject::kNone);
+  EXPECT_EQ(chk.check(cocarry::testing::command_sample(2, app::CommandKind::kPlace), 120 * kMs).reject, Reject::kNone);
 }
 
 TEST(CommandCheck, AbortIsNeverRateLimitedNorSequenceChecked) {
   CommandCheck chk(app::ModeLimits{}, 20 * kMs);
-  ASSERT_EQ(chk.check(of_kind(5, app::CommandKind::kStop), 0).reject, Reject::kNone);
-  const CheckResult r = chk.check(of_kind(1, app::CommandKind::kAbort), 1 * kMs);  // old seq, 1 ms later
+  ASSERT_EQ(chk.check(cocarry::testing::command_sample(5, app::CommandKind::kStop), 0).reject, Reject::kNone);
+  const CheckResult r = chk.check(cocarry::testing::command_sample(1, app::CommandKind::kAbort), 1 * kMs);  // old seq, 1 ms later
   EXPECT_EQ(r.reject, Reject::kNone) << r.reason;
   EXPECT_EQ(r.record.kind, app::CommandKind::kAbort);
   EXPECT_EQ(chk.last_sequence(), 5u);
@@ -123,7 +117,7 @@ TEST(CommandCheck, TheLimitsAreTheControllers) {
 
 TEST(CommandCheck, RoleCommandCarriesTheRole) {
   CommandCheck chk;
-  cocarry_comm_Command c = of_kind(3, app::CommandKind::kRole);
+  cocarry_comm_Command c = cocarry::testing::command_sample(3, app::CommandKind::kRole);
   c.role = static_cast<std::uint8_t>(app::CommandRole::kFollower);
   const CheckResult r = chk.check(c, 0);
   ASSERT_EQ(r.reject, Reject::kNone);

@@ -14,6 +14,7 @@
 #include "cocarry.h"
 #include "fw/app/controller.hpp"
 #include "fw/comm/bridge.hpp"
+#include "tests/comm/command_sample.hpp"
 #include "tests/comm/dds_test_env.hpp"
 #include "tests/comm/thread_alloc_probe.hpp"
 
@@ -79,13 +80,6 @@ void tick(App& a, std::uint64_t t) {
   for (int k = 0; k < exec::kTaskCount; ++k) (void)a.run_task(static_cast<exec::TaskId>(k), ctx);
 }
 
-cocarry_comm_Command command(std::uint64_t seq, app::CommandKind k) {
-  cocarry_comm_Command c{};
-  c.seq = seq;
-  c.kind = static_cast<std::uint8_t>(k);
-  return c;
-}
-
 }  // namespace
 
 TEST(CommRealTime, ProbeCountsOnlyTheMarkedThread) {
@@ -137,13 +131,13 @@ TEST(CommRealTime, TickMakesNoDdsCallAndNoAllocationWhileTheBridgeRuns) {
   });
 
   // The operator: a mode request, a malformed one, a stop; then, once active, an abort.
-  cocarry_comm_Command lead = command(1, app::CommandKind::kMode);
+  cocarry_comm_Command lead = cocarry::testing::command_sample(1, app::CommandKind::kMode);
   lead.behaviour = static_cast<std::uint8_t>(app::Behaviour::kLead);
   lead.vx = 0.1;
-  cocarry_comm_Command bad = command(2, app::CommandKind::kMode);
+  cocarry_comm_Command bad = cocarry::testing::command_sample(2, app::CommandKind::kMode);
   bad.vx = std::numeric_limits<double>::quiet_NaN();
-  cocarry_comm_Command stand = command(3, app::CommandKind::kStop);
-  const cocarry_comm_Command abort = command(4, app::CommandKind::kAbort);
+  cocarry_comm_Command stand = cocarry::testing::command_sample(3, app::CommandKind::kStop);
+  const cocarry_comm_Command abort = cocarry::testing::command_sample(4, app::CommandKind::kAbort);
   std::this_thread::sleep_for(50ms);
   for (const cocarry_comm_Command* c : {&lead, &bad, &stand}) {
     ASSERT_EQ(dds_write(w, c), DDS_RETCODE_OK);
