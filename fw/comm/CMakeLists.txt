@@ -13,9 +13,17 @@ endif()
 idlc_generate(TARGET cocarry_comm_idl FILES idl/cocarry.idl idl/ros2_twins.idl DEFAULT_EXTENSIBILITY final)
 
 cocarry_host_library(cocarry_comm
-  SOURCES domain.cpp topics.cpp events.cpp command_check.cpp convert.cpp bridge.cpp
+  SOURCES domain.cpp security.cpp topics.cpp events.cpp command_check.cpp convert.cpp bridge.cpp
   DEPS cocarry_app cocarry_comm_idl CycloneDDS::ddsc Threads::Threads)
 target_compile_options(cocarry_comm PRIVATE -Wshadow -Wconversion -Werror)
+# DDS Security's builtin plugins: Debian ships them outside the linker path (libddsc0debian/).
+# The folder on the target board; a build-local sysroot's copy is not where the board has them.
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  set(COCARRY_DDS_SECURITY_PLUGIN_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian")
+else()
+  set(COCARRY_DDS_SECURITY_PLUGIN_DIR "")
+endif()
+target_compile_definitions(cocarry_comm PRIVATE COCARRY_DDS_SECURITY_PLUGIN_DIR="${COCARRY_DDS_SECURITY_PLUGIN_DIR}")
 
 # The SIL board's bus over DDS (cocarry-plant / cocarry-fw): the SIL board's datagram reader
 # (boards/sil, configured after fw/: linked by name; it builds wherever fw/comm does).

@@ -15,6 +15,13 @@ bool safe_name(const std::string& s) {
   return true;
 }
 
+// At exit, DDS must stop before the libraries it uses are finalised: with security on, OpenSSL's
+// exit-time cleanup otherwise races DDS's threads (a crash in a lock, about 1 exit in 4).
+// Registered after the first participant exists, so it runs before the cleanups that the
+// security plugins' OpenSSL registered while the participant was made (exit handlers run last
+// registered first).
+void close_dds_at_exit() { (void)dds_delete(DDS_CYCLONEDDS_HANDLE); }
+
 void set(std::string* out, const std::string& what) {
   if (out != nullptr) *out = what;
 }
@@ -37,7 +44,7 @@ Status DomainConfig::validate(std::string* reason) const {
       return Status::kInvalidInput;
     }
   }
-  return Status::kOk;
+  return security.validate(reason);
 }
 
 std::string cyclone_xml(const DomainConfig& c) {
@@ -48,7 +55,7 @@ std::string cyclone_xml(const DomainConfig& c) {
   x += std::string("<AllowMulticast>") + (c.multicast ? "true" : "false") + "</AllowMulticast></General>";
   x += "<Discovery><ParticipantIndex>auto</ParticipantIndex><Peers>";
   for (const std::string& p : c.peers) x += "<Peer address=\"" + p + "\"/>";
-  x += "</Peers></Discovery></Domain></CycloneDDS>";
+  x += "</Peers></Discovery>" + security_xml(c.security) + "</Domain></CycloneDDS>";
   return x;
 }
 
@@ -76,6 +83,9 @@ Status config_from_env(DomainConfig& c, std::string* reason) {
     }
   }
   if (const char* m = std::getenv("COCARRY_DDS_MULTICAST")) c.multicast = std::string(m) == "1";
+  if (const char* s = std::getenv("COCARRY_DDS_SECURITY")) c.security.dir = s;
+  if (const char* s = std::getenv("COCARRY_DDS_IDENTITY")) c.security.identity = s;
+  if (const char* s = std::getenv("COCARRY_DDS_SECURITY_PLUGINS")) c.security.plugin_dir = s;
   return c.validate(reason);
 }
 
@@ -89,7 +99,12 @@ dds_entity_t create_participant(const DomainConfig& c, std::string* reason) {
     return dom;
   }
   const dds_entity_t pp = dds_create_participant(c.domain, nullptr, nullptr);
-  if (pp < 0) set(reason, std::string("dds_create_participant: ") + dds_strretcode(pp));
+  if (pp < 0) {
+    set(reason, std::string("dds_create_participant: ") + dds_strretcode(pp));
+    return pp;
+  }
+  static const bool registered = std::atexit(close_dds_at_exit) == 0;
+  (void)registered;
   return pp;
 }
 

@@ -8,6 +8,7 @@
 
 #include <dds/dds.h>
 
+#include "fw/comm/security.hpp"
 #include "fw/core/status.hpp"
 
 namespace cocarry::comm {
@@ -17,9 +18,11 @@ struct DomainConfig {
   std::string interface = "lo";                  ///< network interface name or address
   std::vector<std::string> peers{"127.0.0.1"};   ///< unicast discovery peers (address or host)
   bool multicast = false;
+  SecurityConfig security{};                     ///< DDS Security; off by default
 
   /// kInvalidInput with a reason: domain above 232 (the RTPS port mapping), empty interface, a
-  /// name with characters that could break the XML (only [A-Za-z0-9._:-] are allowed).
+  /// name with characters that could break the XML (only [A-Za-z0-9._:-] are allowed), an
+  /// invalid security configuration (SecurityConfig::validate).
   Status validate(std::string* reason = nullptr) const;
 };
 
@@ -27,7 +30,8 @@ struct DomainConfig {
 std::string cyclone_xml(const DomainConfig& c);
 
 /// From the environment: COCARRY_DDS_DOMAIN, COCARRY_DDS_INTERFACE, COCARRY_DDS_PEERS
-/// (comma-separated), COCARRY_DDS_MULTICAST=1; unset variables keep `base`'s values.
+/// (comma-separated), COCARRY_DDS_MULTICAST=1, COCARRY_DDS_SECURITY (the documents' folder) with
+/// COCARRY_DDS_IDENTITY, COCARRY_DDS_SECURITY_PLUGINS; unset variables keep `c`'s values.
 Status config_from_env(DomainConfig& c, std::string* reason = nullptr);
 
 /// Creates (once per process and domain) the domain with cyclone_xml(c), then a participant on

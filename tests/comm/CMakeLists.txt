@@ -38,6 +38,12 @@ if(COCARRY_IS_HOST)
     target_compile_definitions(test_comm_ctl PRIVATE COCARRY_CTL="$<TARGET_FILE:cocarry-ctl>"
       COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>")
     add_dependencies(test_comm_ctl cocarry-ctl comm_twin_publisher)
+    # DDS Security: certificates made at test time by scripts/dds-security-pki (openssl).
+    cocarry_add_test(test_comm_security SOURCES test_security.cpp DEPS cocarry_comm LABELS "comm;host" TIMEOUT 180)
+    target_compile_definitions(test_comm_security PRIVATE COCARRY_CTL="$<TARGET_FILE:cocarry-ctl>"
+      COCARRY_TWIN_PUBLISHER="$<TARGET_FILE:comm_twin_publisher>"
+      COCARRY_PKI_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/dds-security-pki")
+    add_dependencies(test_comm_security cocarry-ctl comm_twin_publisher)
   endif()
 endif()
 

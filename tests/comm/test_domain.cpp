@@ -71,3 +71,35 @@ TEST(CommDomain, EnvironmentOverrides) {
   unsetenv("COCARRY_DDS_INTERFACE");
   unsetenv("COCARRY_DDS_PEERS");
 }
+
+TEST(CommDomain, SecurityIsOffByDefaultAndValidatedWhenOn) {
+  DomainConfig c;
+  EXPECT_FALSE(c.security.enabled());
+  EXPECT_EQ(cyclone_xml(c).find("<Security>"), std::string::npos);
+  std::string why;
+  c.security.dir = "/nonexistent/pki";
+  EXPECT_EQ(c.validate(&why), Status::kInvalidInput);  // no identity
+  EXPECT_NE(why.find("identity"), std::string::npos) << why;
+  c.security.identity = "op\"erator";
+  EXPECT_EQ(c.validate(&why), Status::kInvalidInput);
+  EXPECT_NE(why.find("op\"erator"), std::string::npos) << why;
+  c.security.identity = "operator";
+  EXPECT_EQ(c.validate(&why), Status::kInvalidInput);  // the documents are missing
+  EXPECT_NE(why.find("cannot read /nonexistent/pki/"), std::string::npos) << why;
+  c.security.dir = "/tmp/<pki>";
+  EXPECT_EQ(c.validate(&why), Status::kInvalidInput);
+  EXPECT_LT(create_participant(c, &why), 0);
+  // The XML names the builtin plugins and this identity's documents.
+  c.security.dir = "/etc/cocarry/pki";
+  c.security.plugin_dir = "/opt/dds";
+  const std::string x = cyclone_xml(c);
+  for (const char* part : {"<Library path=\"/opt/dds/libdds_security_auth.so\" initFunction=\"init_authentication\"",
+                           "<IdentityCertificate>file:/etc/cocarry/pki/operator.pem</IdentityCertificate>",
+                           "<PrivateKey>file:/etc/cocarry/pki/operator.key</PrivateKey>",
+                           "<Governance>file:/etc/cocarry/pki/governance.p7s</Governance>",
+                           "<Permissions>file:/etc/cocarry/pki/permissions.p7s</Permissions>",
+                           "libdds_security_crypto.so\" initFunction=\"init_crypto\""}) {
+    EXPECT_NE(x.find(part), std::string::npos) << part << "\n" << x;
+  }
+  EXPECT_LT(x.find("</Discovery>"), x.find("<Security>"));  // inside <Domain>
+}

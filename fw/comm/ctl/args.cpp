@@ -32,7 +32,8 @@ const char* usage() {
          "  send role leader|follower [--seq N]\n"
          "  send mode stand|lead|follow [--hold] [--vx V] [--vy V] [--yaw-rate W] [--seq N]\n"
          "  stats [--seconds S]                     rates, latency, lost samples, task timing\n"
-         "defaults: domain 0 (or COCARRY_DDS_DOMAIN), interface lo, peer 127.0.0.1, no multicast\n";
+         "defaults: domain 0 (or COCARRY_DDS_DOMAIN), interface lo, peer 127.0.0.1, no multicast\n"
+         "DDS Security: COCARRY_DDS_SECURITY=<folder> COCARRY_DDS_IDENTITY=<name> (docs/comm.md)\n";
 }
 
 bool parse(const std::vector<std::string>& a, Args& out, std::string& error) {

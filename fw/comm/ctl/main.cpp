@@ -97,7 +97,10 @@ int echo(dds_entity_t pp, const dds_topic_descriptor_t* d, comm::Topic t, const 
 int send(dds_entity_t pp, ctl::Args a) {
   const dds_entity_t w = endpoint(pp, &cocarry_comm_Command_desc, comm::Topic::kCommand, Use::kWriter);
   const dds_entity_t ev = endpoint(pp, &cocarry_comm_Event_desc, comm::Topic::kEvents, Use::kLiveReader);
-  if (w < 0 || ev < 0) return std::fprintf(stderr, "cocarry-ctl: endpoints failed\n"), 1;
+  if (w < 0 || ev < 0) {  // with DDS Security: this identity's grant does not allow it
+    return std::fprintf(stderr, "cocarry-ctl: cannot create the %s endpoint: %s\n", w < 0 ? "command writer" : "events reader",
+                        dds_strretcode(w < 0 ? w : ev)), 1;
+  }
   if (!a.seq_given) {  // strictly increasing across invocations: wall-clock microseconds
     a.command.seq = static_cast<std::uint64_t>(
         std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
