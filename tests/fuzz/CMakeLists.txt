@@ -44,17 +44,25 @@ if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
     return()
   endif()
   message(STATUS "fuzz: libFuzzer targets built with ${_clangxx}")
+  set(_comm_generated "")
+  if(TARGET cocarry_comm_idl)
+    set(_comm_generated ${PROJECT_BINARY_DIR}/fw/comm)  # where idlc writes cocarry.h
+  endif()
   include(ExternalProject)
   ExternalProject_Add(cocarry_fuzzers
     SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}
     BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/build
     CMAKE_ARGS -G Ninja -DCMAKE_CXX_COMPILER=${_clangxx} -DCMAKE_BUILD_TYPE=RelWithDebInfo
                -DCOCARRY_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCOCARRY_GENERATED_DIR=${PROJECT_BINARY_DIR}/generated
+               -DCOCARRY_COMM_GENERATED_DIR=${_comm_generated}
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
     USES_TERMINAL_BUILD ON)
   if(TARGET cocarry_model_generated)
     add_dependencies(cocarry_fuzzers cocarry_model_generated)
+  endif()
+  if(TARGET cocarry_comm_idl)
+    add_dependencies(cocarry_fuzzers cocarry_comm_idl)  # the command type's C header (idlc)
   endif()
   set(_bin ${CMAKE_CURRENT_BINARY_DIR}/build)
   set(_src ${PROJECT_SOURCE_DIR})
@@ -72,6 +80,9 @@ if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   cocarry_fuzz_smoke(qp_file ${_src}/tests/solvers ${_src}/tests/badinput/qp)
   cocarry_fuzz_smoke(urdf ${_src}/tests/model/data ${_src}/tests/badinput/model)
   cocarry_fuzz_smoke(boards_decoders)
+  if(TARGET cocarry_comm_idl)
+    cocarry_fuzz_smoke(command_check)
+  endif()
   return()
 endif()
 
@@ -117,3 +128,9 @@ cocarry_fuzzer(urdf
 cocarry_fuzzer(boards_decoders
   SOURCES ${S}/tests/boards/fuzz_decoders.cpp ${S}/boards/bus/frames.cpp ${S}/boards/bus/bus_board.cpp
           ${S}/boards/bus/device_side.cpp)
+
+# The bridge's command validator, on the C type idlc generates (fw/comm; only where DDS is built).
+if(COCARRY_COMM_GENERATED_DIR)
+  cocarry_fuzzer(command_check SOURCES fuzz_command_check.cpp ${S}/fw/comm/command_check.cpp ${S}/fw/comm/events.cpp)
+  target_include_directories(fuzz_command_check PRIVATE ${COCARRY_COMM_GENERATED_DIR})
+endif()
