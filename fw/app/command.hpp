@@ -2,10 +2,11 @@
 // Operator / planner commands into the tick. A non-real-time thread (the DDS bridge) validates a
 // command, copies it into the CommandRing; the controller drains the ring at the start of a tick
 // (before board.read()) and applies each record as an ordinary request (request_mode,
-// carry_request, enter_safe_stop). Plain data, fixed size, no allocation: firmware.
+// carry_request, enter_safe_stop, set_parameter). Plain data, fixed size, no allocation: firmware.
 #include <cstdint>
 
 #include "fw/app/mode.hpp"
+#include "fw/app/parameters.hpp"
 #include "fw/core/spsc_ring.hpp"
 
 namespace cocarry::app {
@@ -19,6 +20,7 @@ enum class CommandKind : std::uint8_t {
   kPlace,      ///< carrying FSM: carry -> place
   kReset,      ///< carrying FSM: leave a safe state
   kRole,       ///< carrying FSM: role change (CommandRecord::role)
+  kParam,      ///< a run-time parameter update (CommandRecord::param, value; parameters.hpp)
   kCount
 };
 
@@ -31,6 +33,7 @@ constexpr const char* to_string(CommandKind k) {
     case CommandKind::kPlace: return "place";
     case CommandKind::kReset: return "reset";
     case CommandKind::kRole: return "role";
+    case CommandKind::kParam: return "param";
     case CommandKind::kCount: break;
   }
   return "?";
@@ -44,6 +47,8 @@ struct CommandRecord {
   CommandKind kind = CommandKind::kStop;
   CommandRole role = CommandRole::kLeader;  ///< kRole
   ModeCommand mode{};                   ///< kMode
+  ParamId param = ParamId::kCount;      ///< kParam
+  double value = 0.0;                   ///< kParam, in the parameter's unit
 };
 
 inline constexpr std::uint32_t kCommandCapacity = 16;  ///< an operator sends a few per second

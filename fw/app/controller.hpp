@@ -24,6 +24,7 @@
 #include "fw/app/carry_stage.hpp"
 #include "fw/app/command.hpp"
 #include "fw/app/mode.hpp"
+#include "fw/app/parameters.hpp"
 #include "fw/app/sensor_input.hpp"
 #include "fw/app/servo_gains.hpp"
 #include "fw/app/telemetry.hpp"
@@ -125,6 +126,19 @@ class Controller {
     return Status::kOk;
   }
 
+  /// A run-time parameter update (parameters.hpp), checked again here: kInvalidInput (unknown id,
+  /// not finite), kOutOfRange, kNotReady (safe stop; a speed limit below the mode in force, the
+  /// pending one or the carrying FSM's leader velocity). A walking or stabilizer parameter takes
+  /// effect at the first double-support tick while active (pending until then), at once before;
+  /// a limit at once. Each value that takes effect advances parameter_revision().
+  Status set_parameter(ParamId id, double value);
+  /// The value in force (not a pending one).
+  double parameter(ParamId id) const;
+  std::uint32_t parameter_revision() const { return param_revision_; }
+  bool parameter_pending(ParamId id) const {
+    return valid_param(static_cast<std::uint8_t>(id)) && param_pending_[static_cast<int>(id)];
+  }
+
   /// The carrying stage's perception input (SIL: the runner; robot: vision). Takes effect at the
   /// next kMode task.
   void perceive_object(const PerceivedObject& p) { carry_.perceive(p); }
@@ -169,6 +183,14 @@ class Controller {
   void apply_commands();
   Status apply(const CommandRecord& c);
   void free_com_height();
+  struct Tunables {
+    wpg::Settings<S> wpg;
+    wbc::StabilizerSettings<S> stabilizer;
+    ModeLimits limits;
+  };
+  Tunables tunables() const { return {settings_.wpg, settings_.tick.stabilizer, settings_.mode_limits}; }
+  void apply_pending_parameters();
+  static void write_parameter(Tunables& s, ParamId id, double value);
   static constexpr S kComHeightRate = S(0.015);  ///< [m/s] CoM height offset back to the WPG's c_z
   static constexpr S kComHeightLead = S(0.04);   ///< [m] saturation of the hands' height error the CoM follows
   wbc::WbcState fsm_state() const {
@@ -212,8 +234,12 @@ class Controller {
   CommandRecord last_command_{};
   Status command_status_ = Status::kOk;
   std::uint32_t commands_applied_ = 0;
+  double param_value_[kParamCount] = {};   ///< pending values (param_pending_)
+  bool param_pending_[kParamCount] = {};
+  std::uint32_t param_revision_ = 0;
 };
 
 }  // namespace cocarry::app
 
 #include "fw/app/controller_impl.hpp"
+#include "fw/app/controller_params_impl.hpp"

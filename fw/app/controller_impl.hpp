@@ -13,6 +13,7 @@ Status Controller<Board, S>::init(Board& board, const AppSettings<S>* settings) 
   stop_reason_ = exec::SafeStopReason::kNone;
   command_ready_ = false;
   has_pending_ = false;
+  for (int i = 0; i < kParamCount; ++i) param_pending_[i] = false;
   if (board.model_joint_count() != kNj) return Status::kInvalidInput;
   if (!ok(model::build_robot_model(model_))) return Status::kInvalidInput;
   if (!ok(wbc::robot_standing_configuration(model_, data_, q0_))) return Status::kInvalidInput;
@@ -110,6 +111,7 @@ Status Controller<Board, S>::apply(const CommandRecord& c) {
     case CommandKind::kStop: return request_mode(ModeCommand{Behaviour::kStand, walking_.mode().hold, 0.0, 0.0, 0.0});
     case CommandKind::kMode: return request_mode(c.mode);
     case CommandKind::kAbort: enter_safe_stop(exec::SafeStopReason::kCommanded); return Status::kOk;
+    case CommandKind::kParam: return set_parameter(c.param, c.value);
     case CommandKind::kCount: break;
   }
   return Status::kInvalidInput;
@@ -130,6 +132,7 @@ Status Controller<Board, S>::estimate() {
 template <class Board, typename S>
 Status Controller<Board, S>::step_mode(const exec::FrameContext& ctx) {
   if (phase_ != Phase::kActive) return Status::kOk;
+  if (ref_.phase == wpg::SupportPhase::kDoubleSupport) apply_pending_parameters();
   if (carry_.enabled()) {
     // The carrying FSM: one step per tick; its mode becomes the pending request when it differs
     // from the mode in force (applied in double support below, like any mode request).
@@ -302,6 +305,16 @@ Status Controller<Board, S>::publish(const exec::FrameContext& ctx) {
       dst[f][1] = static_cast<double>(feet[f]->y);
       dst[f][2] = static_cast<double>(feet[f]->yaw);
     }
+    r.n_footsteps = ref_.next_step_count <= wpg::kMaxFootsteps ? ref_.next_step_count : wpg::kMaxFootsteps;
+    for (int k = 0; k < wpg::kMaxFootsteps; ++k) {
+      const bool valid = k < r.n_footsteps;
+      const wpg::Footstep<S>& f = ref_.next_steps[k];
+      r.footstep_foot[k] = valid ? static_cast<std::uint8_t>(f.foot) : 0;
+      r.footstep_pose[k][0] = valid ? static_cast<double>(f.pose.x) : 0.0;
+      r.footstep_pose[k][1] = valid ? static_cast<double>(f.pose.y) : 0.0;
+      r.footstep_pose[k][2] = valid ? static_cast<double>(f.pose.yaw) : 0.0;
+      r.footstep_land_ns[k] = valid ? f.land_time_us * 1000 : 0;
+    }
     r.encoder_error = static_cast<double>(e.encoder_error);
   }
   if (carry_.enabled() && (phase_ == Phase::kActive || phase_ == Phase::kSafeStop)) {
@@ -345,6 +358,12 @@ Status Controller<Board, S>::publish(const exec::FrameContext& ctx) {
   r.command_kind = static_cast<std::uint8_t>(last_command_.kind);
   r.command_status = static_cast<std::uint8_t>(command_status_);
   r.commands_applied = commands_applied_;
+  r.param_revision = param_revision_;
+  r.param_pending = 0;
+  for (int i = 0; i < kParamCount; ++i) {
+    r.params[i] = parameter(static_cast<ParamId>(i));
+    if (param_pending_[i]) r.param_pending = static_cast<std::uint16_t>(r.param_pending | (1u << i));
+  }
   if (!ok(ring_.push(r))) ++telemetry_dropped_;
   return Status::kOk;
 }

@@ -5,7 +5,9 @@
 #include <cstdint>
 
 #include "boards/hal/frames.hpp"
+#include "fw/app/parameters.hpp"
 #include "fw/core/spsc_ring.hpp"
+#include "fw/wpg/config.hpp"
 
 namespace cocarry::app {
 
@@ -50,6 +52,11 @@ struct TelemetryRecord {
   double h_ext[6] = {0, 0, 0, 0, 0, 0};  ///< [N; N m] at the CoM (the WPG's input)
   double left_foot[3] = {0, 0, 0};   ///< [m, m, rad] planned sole pose
   double right_foot[3] = {0, 0, 0};
+  // The plan's footsteps over the horizon: its landings after this tick, in time order.
+  std::uint8_t n_footsteps = 0;
+  std::uint8_t footstep_foot[wpg::kMaxFootsteps] = {};          ///< wpg::Foot
+  double footstep_pose[wpg::kMaxFootsteps][3] = {};             ///< [m, m, rad] sole centre, world
+  std::int64_t footstep_land_ns[wpg::kMaxFootsteps] = {};       ///< [ns] touch-down (executive time)
   double encoder_error = 0;          ///< [rad] max |encoder - command|
   // Carrying FSM (zero / 255 when the FSM is off).
   std::uint8_t fsm_state = 255;      ///< fsm::State (255: no carrying FSM)
@@ -81,6 +88,10 @@ struct TelemetryRecord {
   std::uint8_t command_kind = 0;       ///< app::CommandKind
   std::uint8_t command_status = 0;     ///< cocarry::Status of applying it (kNotReady: refused in this state)
   std::uint32_t commands_applied = 0;  ///< records taken from the command ring
+  // Run-time parameters (fw/app/parameters.hpp): the values in force, ParamId order.
+  std::uint32_t param_revision = 0;    ///< values that took effect since init()
+  std::uint16_t param_pending = 0;     ///< bit i: a value of ParamId i waits for double support
+  double params[kParamCount] = {};
 };
 
 inline constexpr std::uint32_t kTelemetryCapacity = 256;  ///< 1.28 s of ticks

@@ -59,6 +59,21 @@ class WalkingStage {
     return s;
   }
 
+  /// Run-time parameters (the follower impedance, the ZMP margins: Wpg::retune()); the caller
+  /// applies them in double support. The settings of a later mode switch keep them.
+  wpg::WpgStatus retune(const wpg::Settings<S>& s) {
+    const wpg::WpgStatus st = wpg_.retune(s);
+    if (st != wpg::WpgStatus::kOk) return st;
+    for (int a = 0; a < 2; ++a) {
+      base_.imp_mass[a] = s.imp_mass[a];
+      base_.imp_damping[a] = s.imp_damping[a];
+      base_.imp_stiffness[a] = s.imp_stiffness[a];
+    }
+    base_.margin_x = s.margin_x;
+    base_.margin_y = s.margin_y;
+    return st;
+  }
+
   wpg::WpgStatus plan(std::int64_t now_us) {
     if (wrench_count_ > 0) {
       last_wrench_ = wrench_sum_ / static_cast<S>(wrench_count_);

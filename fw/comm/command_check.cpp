@@ -51,6 +51,17 @@ CheckResult CommandCheck::check(const cocarry_comm_Command& c, std::int64_t now_
       return refuse(Reject::kUnknownRole, "role " + std::to_string(c.role));
     }
     r.role = static_cast<app::CommandRole>(c.role);
+  } else if (r.kind == app::CommandKind::kParam) {
+    if (!app::valid_param(c.param)) return refuse(Reject::kUnknownParam, "param " + std::to_string(c.param));
+    r.param = static_cast<app::ParamId>(c.param);
+    r.value = c.value;
+    const app::ParamSpec& p = app::param_spec(r.param);
+    const Status s = app::check_param(r.param, c.value);
+    if (s == Status::kInvalidInput) return refuse(Reject::kNotFinite, std::string(p.name) + " " + num(c.value));
+    if (!ok(s)) {
+      return refuse(Reject::kOutOfRange, std::string(p.name) + " " + num(c.value) + " (range " + num(p.min) + " .. " +
+                                             num(p.max) + " " + p.unit + ")");
+    }
   }
   if (r.kind != app::CommandKind::kAbort) {
     if (c.seq == 0 || c.seq <= last_seq_) {

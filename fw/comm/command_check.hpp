@@ -1,6 +1,7 @@
 #pragma once
 // Validation of a command sample before it may enter the command ring (the bridge thread).
-// Checks, in order: the kind, the kind's own fields (enum values, finite, app::ModeLimits), the
+// Checks, in order: the kind, the kind's own fields (enum values, finite, app::ModeLimits, a
+// parameter's id and range: app::kParamSpecs), the
 // sequence (strictly above the last accepted one), the rate (a minimum interval between accepted
 // commands). kAbort skips the sequence and rate checks: a safety stop is never refused.
 #include <cstdint>

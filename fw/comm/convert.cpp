@@ -13,6 +13,8 @@ namespace cocarry::comm {
 static_assert(cocarry_comm_kMaxJoints == hal::kMaxJoints, "IDL kMaxJoints != hal::kMaxJoints");
 static_assert(cocarry_comm_kForceSensors == hal::kNumForceSensors, "IDL kForceSensors != hal::kNumForceSensors");
 static_assert(cocarry_comm_kTasks == exec::kTaskCount, "IDL kTasks != exec::kTaskCount");
+static_assert(cocarry_comm_kFootsteps == wpg::kMaxFootsteps, "IDL kFootsteps != wpg::kMaxFootsteps");
+static_assert(cocarry_comm_kParams == app::kParamCount, "IDL kParams != app::kParamCount");
 static_assert(model::kNjoints <= hal::kMaxJoints, "the model has more joints than a frame carries");
 
 namespace {
@@ -60,6 +62,10 @@ void to_controller_state(const app::TelemetryRecord& r, cocarry_comm_ControllerS
   copy(r.h_ext, o.h_ext);
   copy(r.left_foot, o.left_foot);
   copy(r.right_foot, o.right_foot);
+  o.n_footsteps = r.n_footsteps;
+  copy(r.footstep_foot, o.footstep_foot);
+  copy(r.footstep_pose, o.footstep_pose);
+  copy(r.footstep_land_ns, o.footstep_land_ns);
   o.encoder_error = r.encoder_error;
   o.fsm_state = r.fsm_state;
   o.fsm_last_guard = r.fsm_last_guard;
@@ -75,6 +81,9 @@ void to_controller_state(const app::TelemetryRecord& r, cocarry_comm_ControllerS
   o.command_kind = r.command_kind;
   o.command_status = r.command_status;
   o.commands_applied = r.commands_applied;
+  o.param_revision = r.param_revision;
+  o.param_pending = r.param_pending;
+  copy(r.params, o.params);
 }
 
 builtin_interfaces_msg_dds__Time_ ros_time(std::int64_t ns) {

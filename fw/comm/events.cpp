@@ -28,6 +28,7 @@ const char* to_string(Reject r) {
     case Reject::kWrongSequence: return "wrong_sequence";
     case Reject::kTooFrequent: return "too_frequent";
     case Reject::kRingFull: return "ring_full";
+    case Reject::kUnknownParam: return "unknown_param";
     case Reject::kCount: break;
   }
   return "?";

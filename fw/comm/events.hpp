@@ -20,12 +20,13 @@ enum class Reject : std::uint8_t {
   kUnknownKind,       ///< Command.kind not an app::CommandKind
   kUnknownBehaviour,  ///< kMode: behaviour not an app::Behaviour
   kUnknownRole,       ///< kRole: role not an app::CommandRole
-  kNotFinite,         ///< a NaN or infinite velocity
-  kOutOfRange,        ///< a velocity above app::ModeLimits
+  kNotFinite,         ///< a NaN or infinite velocity or parameter value
+  kOutOfRange,        ///< a velocity above app::ModeLimits, a parameter outside its range
   kInvalid,           ///< consistent values the controller cannot take (a velocity for a non-leader)
   kWrongSequence,     ///< seq not above the last accepted one (0 included)
   kTooFrequent,       ///< less than the minimum interval after the last accepted command
   kRingFull,          ///< the command ring is full (the tick is not draining it)
+  kUnknownParam,      ///< kParam: param not an app::ParamId
   kCount
 };
 

@@ -8,10 +8,16 @@
 //                                                         // safe stop (kTaskFault); else counted
 //   void enter_safe_stop(SafeStopReason why);             // called once; afterwards only
 //                                                         // kBoardRead, kBoardWrite, kTelemetry run
+// and optionally
+//   SafeStopReason safe_stop_reason() const;              // a safe stop the App entered itself
+//                                                         // (an operator's abort): the executive
+//                                                         // follows it after the task that did it
 // A Clock is any class with  core::Nanoseconds now();  (steady).
 // Single-threaded: every member is called from the executive's own thread (an operator's stop
 // request from another thread reaches it through a queue the application drains in a task).
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "fw/core/perf_counter.hpp"
 #include "fw/core/status.hpp"
@@ -44,6 +50,13 @@ struct FrameOutcome {
   bool entered_safe_stop = false;   ///< the safe stop was entered during this frame
   SafeStopReason safe_stop_reason = SafeStopReason::kNone;  ///< latched reason (kNone: running)
 };
+
+/// True when App reports a safe stop of its own (safe_stop_reason(), see above).
+template <class App, class = void>
+struct reports_safe_stop : std::false_type {};
+template <class App>
+struct reports_safe_stop<App, std::void_t<decltype(std::declval<const App&>().safe_stop_reason())>>
+    : std::is_same<decltype(std::declval<const App&>().safe_stop_reason()), SafeStopReason> {};
 
 template <class Clock>
 class Executive {
@@ -100,6 +113,7 @@ class Executive {
       perf_[k].record(d);
       ++out.tasks_run;
       last_status_[k] = st;
+      follow_app_stop(app, out);
       if (!ok(st)) {
         ++faults_[k];
         ++out.task_faults;
@@ -204,6 +218,20 @@ class Executive {
     const SafeStopReason why = pending_;
     pending_ = SafeStopReason::kNone;
     enter(app, why, out);
+  }
+
+  /// The App stopped itself inside a task (an abort command drained in kBoardRead): the
+  /// executive enters the same safe stop, so that the rest of the frame, the overrun policies and
+  /// the outcome agree with it (the App's enter_safe_stop() is called once more and ignores it).
+  template <class App>
+  void follow_app_stop(App& app, FrameOutcome& out) {
+    if constexpr (reports_safe_stop<App>::value) {
+      const SafeStopReason why = app.safe_stop_reason();
+      if (why != SafeStopReason::kNone && !safe_stopped_) enter(app, why, out);
+    } else {
+      (void)app;
+      (void)out;
+    }
   }
 
   template <class App>

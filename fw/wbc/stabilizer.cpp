@@ -26,6 +26,15 @@ Status Stabilizer<S>::configure(const StabilizerSettings<S>& settings) {
 }
 
 template <typename S>
+Status Stabilizer<S>::retune(const StabilizerSettings<S>& settings) {
+  if (!configured_) return Status::kNotReady;
+  const Status s = settings.validate();
+  if (!ok(s)) return s;
+  settings_ = settings;
+  return Status::kOk;
+}
+
+template <typename S>
 void Stabilizer<S>::reset() {
   offset_.setZero();
   offset_vel_.setZero();

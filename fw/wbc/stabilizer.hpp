@@ -87,6 +87,9 @@ class Stabilizer {
  public:
   [[nodiscard]] Status configure(const StabilizerSettings<S>& settings);
   void reset();
+  /// New gains at run time: validated like configure() (kInvalidInput, or kNotReady before
+  /// configure(): nothing changes), the state (offset, its rate) kept so that the corrected reference does not jump.
+  [[nodiscard]] Status retune(const StabilizerSettings<S>& settings);
   const StabilizerOutput<S>& update(const StabilizerInput<S>& in);
   const StabilizerOutput<S>& output() const { return out_; }
   const StabilizerSettings<S>& settings() const { return settings_; }

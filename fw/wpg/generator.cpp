@@ -165,6 +165,22 @@ WpgStatus Wpg<S, kMaxN>::set_mode_weights(Mode mode, const ModeWeights<S>& w) {
 }
 
 template <typename S, int kMaxN>
+WpgStatus Wpg<S, kMaxN>::retune(const Settings<S>& from) {
+  Settings<S> s = st_;
+  for (int a = 0; a < 2; ++a) {
+    s.imp_mass[a] = from.imp_mass[a];
+    s.imp_damping[a] = from.imp_damping[a];
+    s.imp_stiffness[a] = from.imp_stiffness[a];
+  }
+  s.margin_x = from.margin_x;
+  s.margin_y = from.margin_y;
+  if (!s.validate()) return WpgStatus::kInvalidSettings;
+  st_ = s;
+  invalidate_slots();
+  return WpgStatus::kOk;
+}
+
+template <typename S, int kMaxN>
 void Wpg<S, kMaxN>::reset_slots() {
   for (PhaseSlot& sl : slots_) {
     // Write every byte once here (init is not real-time): on a host with virtual memory the

@@ -92,6 +92,12 @@ class Wpg {
   /// the weights of the init() settings). Invalid (non-positive) weights: kInvalidSettings.
   WpgStatus set_mode_weights(Mode mode, const ModeWeights<S>& w);
 
+  /// Run-time retuning: takes the follower impedance (imp_mass, imp_damping, imp_stiffness,
+  /// eq. 17) and the ZMP security margins (margin_x, margin_y, eq. 13) from `from`, every other
+  /// field stays. Effective from the next plan() (the cached factorisations are dropped: H
+  /// depends on the impedance). The caller applies it in double support. Settings that fail
+  /// validate() give kInvalidSettings and change nothing.
+  WpgStatus retune(const Settings<S>& from);
   /// Replace the force predictor (nullptr: back to the one chosen in Settings).
   void set_predictor(ForcePredictor<S>* p) { custom_predictor_ = p; }
 

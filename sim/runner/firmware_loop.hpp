@@ -57,6 +57,7 @@ class FirmwareLoop {
       return s;
     }
     void enter_safe_stop(exec::SafeStopReason why) { app->enter_safe_stop(why); }
+    exec::SafeStopReason safe_stop_reason() const { return app->safe_stop_reason(); }  // an abort
   };
   using Exec = exec::Executive<ThreadCpuClock>;
 

@@ -72,6 +72,7 @@ class RealtimeFirmware {
     RealtimeFirmware* self = nullptr;
     Status run_task(exec::TaskId id, const exec::FrameContext& ctx);
     void enter_safe_stop(exec::SafeStopReason why) { self->app_.enter_safe_stop(why); }
+    exec::SafeStopReason safe_stop_reason() const { return self->app_.safe_stop_reason(); }  // an abort
   };
   sil::SilBoard& board_;
   App& app_;

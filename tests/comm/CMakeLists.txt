@@ -6,7 +6,7 @@ endif()
 cocarry_add_test(test_comm_command_check SOURCES test_command_check.cpp DEPS cocarry_comm LABELS "comm;unit")
 cocarry_add_test(test_comm_domain SOURCES test_domain.cpp DEPS cocarry_comm LABELS "comm;unit")
 cocarry_add_test(test_comm_bridge SOURCES test_bridge.cpp DEPS cocarry_comm LABELS "comm;host" TIMEOUT 120)
-cocarry_add_test(test_comm_rt_separation SOURCES test_rt_separation.cpp thread_alloc_probe.cpp
+cocarry_add_test(test_comm_rt_separation SOURCES test_rt_separation.cpp test_commands_in_tick.cpp thread_alloc_probe.cpp
   DEPS cocarry_comm LABELS "comm;host" TIMEOUT 120)
 if(TARGET test_comm_rt_separation)
   # Every DDS entry point the bridge uses after open() goes through a counting wrapper.

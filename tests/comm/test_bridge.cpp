@@ -78,6 +78,13 @@ app::TelemetryRecord sample_record(std::uint64_t tick) {
   r.h_ext[0] = 12.5;
   r.imu_accel[2] = 9.81;
   r.fsm_state = 4;
+  r.n_footsteps = 2;
+  r.footstep_foot[1] = 1;
+  r.footstep_pose[1][0] = 0.35;
+  r.footstep_land_ns[1] = 7'000'000'000;
+  r.param_revision = 3;
+  r.param_pending = 0x10;
+  r.params[app::kParamCount - 1] = 0.25;
   return r;
 }
 
@@ -120,6 +127,13 @@ TEST(CommBridge, TelemetryRecordArrivesWithItsValues) {
   EXPECT_EQ(c.zmp_meas[1], -0.02);
   EXPECT_EQ(c.h_ext[0], 12.5);
   EXPECT_EQ(c.fsm_state, 4);
+  EXPECT_EQ(c.n_footsteps, 2);
+  EXPECT_EQ(c.footstep_foot[1], 1);
+  EXPECT_EQ(c.footstep_pose[1][0], 0.35);
+  EXPECT_EQ(c.footstep_land_ns[1], 7'000'000'000);
+  EXPECT_EQ(c.param_revision, 3u);
+  EXPECT_EQ(c.param_pending, 0x10);
+  EXPECT_EQ(c.params[app::kParamCount - 1], 0.25);
   EXPECT_EQ(rig.bridge->stats().published, 1u);
 }
 
@@ -146,13 +160,29 @@ TEST(CommBridge, CommandsAreValidatedAndRejectionsExplained) {
   const cocarry_comm_Command unknown = cocarry::testing::command_sample(4, static_cast<app::CommandKind>(99));
   const cocarry_comm_Command replay = cocarry::testing::command_sample(1, app::CommandKind::kStop);
   const cocarry_comm_Command start = cocarry::testing::command_sample(5, app::CommandKind::kStart);
-  const cocarry_comm_Command* all[] = {&good, &nan, &fast, &unknown, &replay, &start};
+  // Parameter updates: one valid, then an unknown id, a NaN and a value outside the range.
+  cocarry_comm_Command damping = cocarry::testing::command_sample(6, app::CommandKind::kParam);
+  damping.param = static_cast<std::uint8_t>(app::ParamId::kFollowDampingX);
+  damping.value = 400.0;
+  cocarry_comm_Command no_param = damping;
+  no_param.seq = 7;
+  no_param.param = 42;
+  cocarry_comm_Command nan_param = damping;
+  nan_param.seq = 8;
+  nan_param.value = std::numeric_limits<double>::quiet_NaN();
+  cocarry_comm_Command far_param = damping;
+  far_param.seq = 9;
+  far_param.param = static_cast<std::uint8_t>(app::ParamId::kZmpMarginX);
+  far_param.value = 0.2;
+  const cocarry_comm_Command* all[] = {&good, &nan, &fast, &unknown, &replay, &start,
+                                       &damping, &no_param, &nan_param, &far_param};
+  constexpr int kSent = 10;
   for (const cocarry_comm_Command* c : all) {
     ASSERT_EQ(dds_write(w, c), DDS_RETCODE_OK);
   }
-  ASSERT_TRUE(rig.poll_until([&] { return rig.bridge->stats().commands_accepted + rig.bridge->stats().commands_rejected == 6; }));
-  EXPECT_EQ(rig.bridge->stats().commands_accepted, 2u);
-  EXPECT_EQ(rig.bridge->stats().commands_rejected, 4u);
+  ASSERT_TRUE(rig.poll_until([&] { return rig.bridge->stats().commands_accepted + rig.bridge->stats().commands_rejected == kSent; }));
+  EXPECT_EQ(rig.bridge->stats().commands_accepted, 3u);
+  EXPECT_EQ(rig.bridge->stats().commands_rejected, 7u);
   // Only the valid ones are in the ring, in order, as the tick will read them.
   app::CommandRecord rec;
   ASSERT_EQ(rig.commands.pop(rec), Status::kOk);
@@ -162,13 +192,18 @@ TEST(CommBridge, CommandsAreValidatedAndRejectionsExplained) {
   ASSERT_EQ(rig.commands.pop(rec), Status::kOk);
   EXPECT_EQ(rec.sequence, 5u);
   EXPECT_EQ(rec.kind, app::CommandKind::kStart);
+  ASSERT_EQ(rig.commands.pop(rec), Status::kOk);
+  EXPECT_EQ(rec.sequence, 6u);
+  EXPECT_EQ(rec.kind, app::CommandKind::kParam);
+  EXPECT_EQ(rec.param, app::ParamId::kFollowDampingX);
+  EXPECT_EQ(rec.value, 400.0);
   EXPECT_EQ(rig.commands.pop(rec), Status::kNotReady);
 
   cocarry_comm_Event events[16];
   int n = 0;
   const auto end = std::chrono::steady_clock::now() + 3000ms;
-  while (n < 6 && std::chrono::steady_clock::now() < end) n += cocarry::testing::take_flat(ev, events + n, 16 - n, 200ms);
-  ASSERT_EQ(n, 6);
+  while (n < kSent && std::chrono::steady_clock::now() < end) n += cocarry::testing::take_flat(ev, events + n, 16 - n, 200ms);
+  ASSERT_EQ(n, kSent);
   const struct {
     std::uint64_t seq;
     EventKind kind;
@@ -181,8 +216,12 @@ TEST(CommBridge, CommandsAreValidatedAndRejectionsExplained) {
       {4, EventKind::kCommandRejected, Reject::kUnknownKind, "unknown_kind: kind 99"},
       {1, EventKind::kCommandRejected, Reject::kWrongSequence, "wrong_sequence: seq 1 after 1"},
       {5, EventKind::kCommandAccepted, Reject::kNone, "start"},
+      {6, EventKind::kCommandAccepted, Reject::kNone, "param"},
+      {7, EventKind::kCommandRejected, Reject::kUnknownParam, "unknown_param: param 42"},
+      {8, EventKind::kCommandRejected, Reject::kNotFinite, "not_finite: follow_damping_x nan"},
+      {9, EventKind::kCommandRejected, Reject::kOutOfRange, "out_of_range: zmp_margin_x 0.2 (range 0 .. 0.06 m)"},
   };
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < kSent; ++i) {
     EXPECT_EQ(events[i].seq, want[i].seq) << i;
     EXPECT_EQ(events[i].kind, static_cast<std::uint8_t>(want[i].kind)) << i;
     if (want[i].kind == EventKind::kCommandRejected) {

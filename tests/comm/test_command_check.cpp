@@ -28,6 +28,13 @@ cocarry_comm_Command mode(std::uint64_t seq, std::uint8_t behaviour, double vx, 
   return c;
 }
 
+cocarry_comm_Command param(std::uint64_t seq, std::uint8_t id, double value) {
+  cocarry_comm_Command c = cocarry::testing::command_sample(seq, app::CommandKind::kParam);
+  c.param = id;
+  c.value = value;
+  return c;
+}
+
 constexpr std::uint8_t kLead = static_cast<std::uint8_t>(app::Behaviour::kLead);
 constexpr std::uint8_t kFollow = static_cast<std::uint8_t>(app::Behaviour::kFollow);
 
@@ -54,10 +61,16 @@ TEST(CommandCheck, MalformedSamplesAreRefusedWithTheirReason) {
     cocarry_comm_Command c;
     Reject want;
   };
+  cocarry_comm_Command unknown_param = param(1, app::kParamCount, 1.0);
+  cocarry_comm_Command unknown_param2 = param(1, 255, 1.0);
+  cocarry_comm_Command nan_param = param(1, static_cast<std::uint8_t>(app::ParamId::kFollowDampingX), nan);
+  cocarry_comm_Command inf_param = param(1, static_cast<std::uint8_t>(app::ParamId::kZmpMarginY), -inf);
+  cocarry_comm_Command low_param = param(1, static_cast<std::uint8_t>(app::ParamId::kFollowDampingX), 0.0);
+  cocarry_comm_Command high_param = param(1, static_cast<std::uint8_t>(app::ParamId::kMaxSpeed), 0.5);
   cocarry_comm_Command bad_role = cocarry::testing::command_sample(1, app::CommandKind::kRole);
   bad_role.role = 2;  // CommandRole has leader 0, follower 1
   const Case cases[] = {
-      {cocarry::testing::command_sample(1, static_cast<app::CommandKind>(7)), Reject::kUnknownKind},  // kCount
+      {cocarry::testing::command_sample(1, app::CommandKind::kCount), Reject::kUnknownKind},
       {cocarry::testing::command_sample(1, static_cast<app::CommandKind>(255)), Reject::kUnknownKind},
       {mode(1, 3, 0.0), Reject::kUnknownBehaviour},
       {mode(1, 200, 0.0), Reject::kUnknownBehaviour},
@@ -70,6 +83,12 @@ TEST(CommandCheck, MalformedSamplesAreRefusedWithTheirReason) {
       {mode(1, kLead, 0.0, 0.0, 0.4), Reject::kOutOfRange},  // 0.3 rad/s
       {mode(1, kFollow, 0.1), Reject::kInvalid},     // only the leader tracks a velocity
       {mode(0, kLead, 0.1), Reject::kWrongSequence},  // 0 is never a sequence number
+      {unknown_param, Reject::kUnknownParam},
+      {unknown_param2, Reject::kUnknownParam},
+      {nan_param, Reject::kNotFinite},
+      {inf_param, Reject::kNotFinite},
+      {low_param, Reject::kOutOfRange},   // B >= 50 N s/m
+      {high_param, Reject::kOutOfRange},  // the speed limit only goes down from 0.3 m/s
   };
   for (const Case& k : cases) {
     CommandCheck chk;
@@ -122,4 +141,40 @@ TEST(CommandCheck, RoleCommandCarriesTheRole) {
   const CheckResult r = chk.check(c, 0);
   ASSERT_EQ(r.reject, Reject::kNone);
   EXPECT_EQ(r.record.role, app::CommandRole::kFollower);
+}
+
+TEST(CommandCheck, EveryParameterIsAcceptedOnItsRangeAndRefusedOutsideIt) {
+  for (int i = 0; i < app::kParamCount; ++i) {
+    const app::ParamSpec& p = app::kParamSpecs[i];
+    const auto id = static_cast<std::uint8_t>(i);
+    const double span = p.max - p.min;
+    for (const double v : {p.min, p.max, 0.5 * (p.min + p.max)}) {
+      CommandCheck chk(app::ModeLimits{}, 0);
+      const CheckResult r = chk.check(param(1, id, v), 0);
+      ASSERT_EQ(r.reject, Reject::kNone) << p.name << " " << v << ": " << r.reason;
+      EXPECT_EQ(r.record.kind, app::CommandKind::kParam);
+      EXPECT_EQ(r.record.param, static_cast<app::ParamId>(i));
+      EXPECT_EQ(r.record.value, v);
+    }
+    for (const double v : {p.min - 1e-6 * span, p.max + 1e-6 * span}) {
+      CommandCheck chk(app::ModeLimits{}, 0);
+      const CheckResult r = chk.check(param(1, id, v), 0);
+      EXPECT_EQ(r.reject, Reject::kOutOfRange) << p.name << " " << v;
+      // The reason names the parameter and its range.
+      EXPECT_NE(r.reason.find(p.name), std::string::npos) << r.reason;
+      EXPECT_NE(r.reason.find(p.unit), std::string::npos) << r.reason;
+    }
+  }
+}
+
+TEST(CommandCheck, ParameterNamesAreUniqueAndFindTheirId) {
+  for (int i = 0; i < app::kParamCount; ++i) {
+    app::ParamId id{};
+    ASSERT_TRUE(app::param_from_name(app::kParamSpecs[i].name, id)) << app::kParamSpecs[i].name;
+    EXPECT_EQ(static_cast<int>(id), i);
+    EXPECT_LT(app::kParamSpecs[i].min, app::kParamSpecs[i].max);
+  }
+  app::ParamId id{};
+  EXPECT_FALSE(app::param_from_name("follow_damping", id));
+  EXPECT_FALSE(app::param_from_name(nullptr, id));
 }

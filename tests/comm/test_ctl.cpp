@@ -68,6 +68,15 @@ TEST_F(CommCtl, SendIsAnsweredByTheBridge) {
   r = ctl("send stop --seq 100");  // not above 100
   EXPECT_EQ(r.rc, 4) << r.out;
   EXPECT_NE(r.out.find("wrong_sequence: seq 100 after 100"), std::string::npos) << r.out;
+  r = ctl("send param follow_damping_x 400 --seq 103");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("seq 103 accepted: param"), std::string::npos) << r.out;
+  r = ctl("send param zmp_margin_x 0.5 --seq 104");
+  EXPECT_EQ(r.rc, 4) << r.out;
+  EXPECT_NE(r.out.find("rejected: out_of_range: zmp_margin_x 0.5 (range 0 .. 0.06 m)"), std::string::npos) << r.out;
+  r = ctl("send param max_speed -inf --seq 105");
+  EXPECT_EQ(r.rc, 4) << r.out;
+  EXPECT_NE(r.out.find("rejected: not_finite: max_speed -inf"), std::string::npos) << r.out;
   r = ctl("send role follower");  // default seq: wall-clock microseconds, above 100
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("accepted: role"), std::string::npos) << r.out;
@@ -89,7 +98,8 @@ TEST_F(CommCtl, StatsReportsRateAndLatency) {
 
 TEST(CommCtlUsage, BadArgumentsAreUsageErrors) {
   const char* bad[] = {"", "bogus", "send", "send jump", "send mode run", "send role boss", "send mode lead --vx",
-                       "send mode lead --vx fast", "send stop --vx 0.1", "echo", "echo nothing", "echo events --count -1",
+                       "send mode lead --vx fast", "send stop --vx 0.1", "send param", "send param follow_damping_x",
+                       "send param damping 400", "send param follow_damping_x soft", "send param dcm_gain 1 --hold", "echo", "echo nothing", "echo events --count -1",
                        "stats --seconds 0", "--domain 233 stats", "--interface 'a b' stats", "--peer '' stats"};
   for (const char* b : bad) {
     const CtlRun r = ctl(b);

@@ -319,3 +319,53 @@ TEST_F(ExecutiveTest, RunFrameNeverAllocates) {
 }
 
 }  // namespace
+
+namespace {
+/// An App that stops itself inside a task (as the controller does when kBoardRead drains an
+/// operator's abort) and reports it through safe_stop_reason().
+class SelfStoppingApp : public FakeApp {
+ public:
+  SelfStoppingApp(FakeClock& c, std::uint64_t stop_tick) : FakeApp(c), stop_tick_(stop_tick) {}
+  Status run_task(TaskId id, const FrameContext& ctx) {
+    const Status s = FakeApp::run_task(id, ctx);
+    if (id == TaskId::kBoardRead && ctx.tick == stop_tick_) own_ = SafeStopReason::kCommanded;
+    return s;
+  }
+  SafeStopReason safe_stop_reason() const { return own_; }
+
+ private:
+  std::uint64_t stop_tick_;
+  SafeStopReason own_ = SafeStopReason::kNone;
+};
+static_assert(reports_safe_stop<SelfStoppingApp>::value, "the detection sees safe_stop_reason()");
+static_assert(!reports_safe_stop<FakeApp>::value, "an App without it is not asked");
+}  // namespace
+
+TEST(ExecutiveAppStop, AStopTheAppEnteredItselfIsFollowedAfterThatTask) {
+  FakeClock clock;
+  SelfStoppingApp app(clock, 3);
+  Executive<FakeClock> exec;
+  ASSERT_EQ(exec.configure(kControllerFrameTable, kControllerFrameTableSize, ExecSettings{}, clock), Status::kOk);
+  FrameOutcome o{};
+  for (int i = 0; i < 3; ++i) o = exec.run_frame(app, core::TickCounter(exec.ticks()).start());
+  EXPECT_FALSE(exec.safe_stopped());
+  const int before = app.calls();
+  o = exec.run_frame(app, core::TickCounter(exec.ticks()).start());  // tick 3: the abort in kBoardRead
+  EXPECT_TRUE(o.entered_safe_stop);
+  EXPECT_EQ(o.safe_stop_reason, SafeStopReason::kCommanded);
+  EXPECT_TRUE(exec.safe_stopped());
+  EXPECT_EQ(exec.safe_stop_reason(), SafeStopReason::kCommanded);
+  EXPECT_EQ(app.safe_stop_calls(), 1);  // told once (the App ignores it: it is stopped already)
+  EXPECT_EQ(app.reason(), SafeStopReason::kCommanded);
+  // The rest of that frame runs as a safe-stopped one: read, then write and telemetry only.
+  ASSERT_EQ(app.calls() - before, 3);
+  EXPECT_EQ(app.call(before).id, TaskId::kBoardRead);
+  EXPECT_EQ(app.call(before + 1).id, TaskId::kBoardWrite);
+  EXPECT_TRUE(app.call(before + 1).safe_stopped);
+  EXPECT_EQ(app.call(before + 2).id, TaskId::kTelemetry);
+  // A later gross overrun does not overwrite the reason (the first stop wins).
+  app.set_duration(TaskId::kBoardWrite, us(20000));
+  o = exec.run_frame(app, core::TickCounter(exec.ticks()).start());
+  EXPECT_EQ(exec.safe_stop_reason(), SafeStopReason::kCommanded);
+  EXPECT_EQ(app.safe_stop_calls(), 1);
+}

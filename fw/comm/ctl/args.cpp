@@ -31,6 +31,8 @@ const char* usage() {
          "  send start|stop|abort|place|reset [--seq N]\n"
          "  send role leader|follower [--seq N]\n"
          "  send mode stand|lead|follow [--hold] [--vx V] [--vy V] [--yaw-rate W] [--seq N]\n"
+         "  send param NAME VALUE [--seq N]        NAME: follow_damping_x|y follow_stiffness_x|y\n"
+         "                                         zmp_margin_x|y max_speed max_yaw_rate dcm_gain zmp_gain\n"
          "  stats [--seconds S]                     rates, latency, lost samples, task timing\n"
          "defaults: domain 0 (or COCARRY_DDS_DOMAIN), interface lo, peer 127.0.0.1, no multicast\n";
 }
@@ -109,7 +111,26 @@ bool parse(const std::vector<std::string>& a, Args& out, std::string& error) {
     else if (what == "abort") c.kind = kind(app::CommandKind::kAbort);
     else if (what == "place") c.kind = kind(app::CommandKind::kPlace);
     else if (what == "reset") c.kind = kind(app::CommandKind::kReset);
-    else if (what == "role" || what == "mode") {
+    else if (what == "param") {
+      if (i + 1 >= a.size()) {
+        error = "param needs a name and a value";
+        return false;
+      }
+      app::ParamId id{};
+      if (!app::param_from_name(a[i].c_str(), id)) {
+        error = "unknown param " + a[i];
+        return false;
+      }
+      double x = 0;
+      if (!number(a[i + 1], x)) {
+        error = "param " + a[i] + ": '" + a[i + 1] + "' is not a number";
+        return false;
+      }
+      i += 2;
+      c.kind = kind(app::CommandKind::kParam);
+      c.param = static_cast<std::uint8_t>(id);
+      c.value = x;
+    } else if (what == "role" || what == "mode") {
       if (i >= a.size()) {
         error = what + " needs a value";
         return false;

@@ -55,10 +55,13 @@ void print(const cocarry_comm_RobotState& m) {
 }
 void print(const cocarry_comm_ControllerState& m) {
   std::printf("tick %llu phase %s behaviour %u hold %d support %u qp_it %u com_ref [%.4f %.4f %.4f] com_est [%.4f %.4f %.4f] "
-              "fsm %u last_cmd %llu (%u)\n",
+              "fsm %u last_cmd %llu (%u) steps %u params rev %u",
               static_cast<unsigned long long>(m.tick), app::to_string(static_cast<app::Phase>(m.phase)), m.behaviour,
               int(m.hold), m.support, m.qp_iterations, m.com_ref[0], m.com_ref[1], m.com_ref[2], m.com_est[0],
-              m.com_est[1], m.com_est[2], m.fsm_state, static_cast<unsigned long long>(m.command_sequence), m.command_status);
+              m.com_est[1], m.com_est[2], m.fsm_state, static_cast<unsigned long long>(m.command_sequence), m.command_status,
+              m.n_footsteps, m.param_revision);
+  for (int i = 0; i < app::kParamCount; ++i) std::printf(" %s %g", app::kParamSpecs[i].name, m.params[i]);
+  std::printf("\n");
 }
 void print(const cocarry_comm_Timing& m) {
   std::printf("tick %llu frame mean %.1f us max %.1f us p99<= %.1f us; published %llu, commands %llu ok / %llu refused, "
