@@ -1,7 +1,8 @@
 // cocarry-fw: the firmware (fw/app on the SIL board, scheduled by the executive) of a two-process
 // SIL run; the plant is cocarry-plant, the bus frames travel over DDS in lockstep. Writes the
 // telemetry per tick (--out CSV) or publishes it (--bridge: the fw/comm bridge, cocarry-ctl
-// sees the robot), and prints the wall time per tick.
+// sees the robot), and prints the wall time per tick. --scenario: the scenario's firmware side
+// (modes, tuning, ramp) against cocarry-plant --scenario with the same file.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "fw/comm/bridge.hpp"
 #include "fw/comm/sil_link.hpp"
 #include "sim/runner/firmware_loop.hpp"
+#include "sim/runner/runner.hpp"
 #include "sim/dds/options.hpp"
 #include "sim/dds/telemetry_csv.hpp"
 
@@ -22,7 +24,7 @@ int main(int argc, char** argv) {
   if (!silrun::parse_options(argc, argv, true, o, error) || (o.bridge && !o.out.empty())) {
     if (error.empty()) error = "--out and --bridge both read the telemetry ring: choose one";
     std::fprintf(stderr, "cocarry-fw: %s\nusage: cocarry-fw [--domain N] [--interface I] [--peer A]... [--seconds S] "
-                         "[--ramp S] [--out FILE.csv | --bridge] [--peer-timeout S]\n", error.c_str());
+                         "[--scenario FILE.yaml] [--ramp S] [--out FILE.csv | --bridge] [--peer-timeout S]\n", error.c_str());
     return 2;
   }
   std::FILE* csv = nullptr;
@@ -31,10 +33,31 @@ int main(int argc, char** argv) {
   }
   // The firmware is initialised (model, solvers: not real-time) before the plant is waited for:
   // the plant's first frame then gets its answer at once.
+  // A scenario gives the firmware its initial mode, timed mode requests, tuning and ramp (as the
+  // in-process runner does: sim::scenario_modes, sim::apply_scenario_tuning).
+  sim::Scenario sc;
+  app::ModeCommand initial{};
+  std::vector<sim::ModeEvent> events;
+  if (!o.scenario.empty()) {
+    if (!sim::load_scenario(o.scenario, sc, error)) return std::fprintf(stderr, "cocarry-fw: %s\n", error.c_str()), 2;
+    if (sc.controller != sim::ControllerKind::kFirmware || sc.carry) {
+      std::fprintf(stderr, "cocarry-fw: %s: needs controller.kind firmware without controller.carry (the carrying FSM "
+                           "runs with its plant in one process only)\n", o.scenario.c_str());
+      return 2;
+    }
+    sim::scenario_modes(sc, initial, events);
+    if (!o.ramp_given) o.ramp = sc.ramp_time;
+    if (!o.seconds_given) o.seconds = sc.duration;
+  }
   auto port = std::make_unique<comm::DdsBusPort>();
   auto board = std::make_unique<sil::SilBoard>(*port);
-  std::unique_ptr<sim::FirmwareLoop> fw =
-      sim::FirmwareLoop::create(*board, app::ModeCommand{}, o.ramp, {}, [](app::AppSettings<double>&) {}, error);
+  const bool tuned = !o.scenario.empty();
+  std::unique_ptr<sim::FirmwareLoop> fw = sim::FirmwareLoop::create(
+      *board, initial, o.ramp, std::move(events),
+      [&](app::AppSettings<double>& s) {
+        if (tuned) sim::apply_scenario_tuning(sc, s);
+      },
+      error);
   if (!fw) return std::fprintf(stderr, "cocarry-fw: %s\n", error.c_str()), 1;
   if (!ok(port->open(o.domain, hal::Nanoseconds(2'000'000'000), hal::Nanoseconds(static_cast<std::int64_t>(o.peer_timeout * 1e9)), &error))) {
     return std::fprintf(stderr, "cocarry-fw: %s\n", error.c_str()), 3;

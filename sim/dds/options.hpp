@@ -16,6 +16,9 @@ struct Options {
   std::string out;               ///< cocarry-fw: per-tick CSV of the telemetry
   bool bridge = false;           ///< cocarry-fw: publish the telemetry (fw/comm bridge) instead of --out
   double peer_timeout = 10.0;    ///< [s] waiting for the other process
+  std::string scenario;          ///< a scenario file (sim/scenarios): both sides read it
+  bool seconds_given = false;    ///< else a scenario's duration
+  bool ramp_given = false;       ///< else a scenario's controller.ramp_time
 };
 
 /// false with `error` on an unknown or malformed argument. `fw`: the firmware's flags allowed.
@@ -42,10 +45,14 @@ inline bool parse_options(int argc, char** argv, bool fw, Options& o, std::strin
       o.domain.peers.push_back(argv[++i]);
     } else if (a == "--seconds" && number(0.005, 3600, v)) {
       o.seconds = v;
+      o.seconds_given = true;
+    } else if (a == "--scenario" && has_value) {
+      o.scenario = argv[++i];
     } else if (a == "--peer-timeout" && number(0.1, 600, v)) {
       o.peer_timeout = v;
     } else if (fw && a == "--ramp" && number(0, 60, v)) {
       o.ramp = v;
+      o.ramp_given = true;
     } else if (fw && a == "--out" && has_value) {
       o.out = argv[++i];
     } else if (fw && a == "--bridge") {

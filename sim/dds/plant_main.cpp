@@ -1,5 +1,7 @@
 // cocarry-plant: the Bullet plant of a two-process SIL run; the firmware is cocarry-fw, the bus
-// frames travel over DDS in lockstep (fw/comm/sil_link.hpp, docs/comm.md).
+// frames travel over DDS in lockstep (fw/comm/sil_link.hpp, docs/comm.md). Without --scenario
+// the standing robot (standing_plant.hpp); with one, the scenario runner's plant side (object,
+// stands, partner, pushes, scripted grasps: sim::Runner::create_plant).
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -7,6 +9,7 @@
 #include "fw/comm/sil_link.hpp"
 #include "sim/dds/options.hpp"
 #include "sim/dds/standing_plant.hpp"
+#include "sim/runner/runner.hpp"
 
 using namespace cocarry;
 
@@ -15,11 +18,19 @@ int main(int argc, char** argv) {
   std::string error;
   if (!silrun::parse_options(argc, argv, false, o, error)) {
     std::fprintf(stderr, "cocarry-plant: %s\nusage: cocarry-plant [--domain N] [--interface I] [--peer A]... "
-                         "[--seconds S] [--peer-timeout S]\n", error.c_str());
+                         "[--scenario FILE.yaml] [--seconds S] [--peer-timeout S]\n", error.c_str());
     return 2;
   }
-  std::unique_ptr<silrun::StandingPlant> plant = silrun::StandingPlant::create(error);
-  if (!plant) return std::fprintf(stderr, "cocarry-plant: %s\n", error.c_str()), 1;
+  std::unique_ptr<silrun::StandingPlant> standing;
+  std::unique_ptr<sim::Runner> scenario;
+  if (o.scenario.empty()) {
+    standing = silrun::StandingPlant::create(error);
+  } else {
+    sim::Scenario sc;
+    if (sim::load_scenario(o.scenario, sc, error)) scenario = sim::Runner::create_plant(sc, error);
+    if (scenario && !o.seconds_given) o.seconds = sc.duration;
+  }
+  if (!standing && !scenario) return std::fprintf(stderr, "cocarry-plant: %s\n", error.c_str()), 1;
   auto link = std::make_unique<comm::DdsPlantLink>();
   if (!ok(link->open(o.domain, hal::Nanoseconds(static_cast<std::int64_t>(o.peer_timeout * 1e9)), &error))) {
     return std::fprintf(stderr, "cocarry-plant: %s\n", error.c_str()), 3;
@@ -34,11 +45,18 @@ int main(int argc, char** argv) {
     // The first answer may wait for the firmware's start-up; later ones come within a frame.
     const double wait_s = done == 1 ? o.peer_timeout : 2.0;
     if (done > 0 && !link->wait_commands(hal::Nanoseconds(static_cast<std::int64_t>(wait_s * 1e9)))) break;
-    plant->frame(*port);
+    if (standing) standing->frame(*port);
+    else scenario->plant_frame(*port);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const Eigen::Vector3d com = plant->plant().com();
-  std::printf("{\"frames\": %ld, \"sim_time_s\": %.3f, \"wall_s\": %.3f, \"com\": [%.17g, %.17g, %.17g]}\n", done,
-              plant->plant().time(), wall, com.x(), com.y(), com.z());
+  const sim::Plant& p = standing ? standing->plant() : scenario->plant();
+  const Eigen::Vector3d com = p.com();
+  std::printf("{\"frames\": %ld, \"sim_time_s\": %.3f, \"wall_s\": %.3f, \"com\": [%.17g, %.17g, %.17g]", done, p.time(),
+              wall, com.x(), com.y(), com.z());
+  if (scenario && scenario->object() != nullptr) {
+    const Eigen::Vector3d x = scenario->object()->pose().translation();
+    std::printf(", \"object\": [%.17g, %.17g, %.17g]", x.x(), x.y(), x.z());
+  }
+  std::printf("}\n");
   return done == frames ? 0 : 4;
 }

@@ -1,27 +1,23 @@
 #include "sim/dds/standing_plant.hpp"
 
-#include "fw/model/robot.hpp"
-#include "fw/wbc/robot_wbc.hpp"
+#include <map>
+
+#include "sim/runner/runner.hpp"
 #include "sim/plant/robot_description.hpp"
 
 namespace cocarry::silrun {
 
 std::vector<double> firmware_standing_posture(const sim::Plant& p, std::string& error) {
-  static model::RobotModel<double> m;
-  static model::RobotData<double> d;
-  model::RobotModel<double>::ConfigVector q0;
-  if (!ok(model::build_robot_model(m)) || !ok(wbc::robot_standing_configuration(m, d, q0))) {
-    error = "firmware model / standing configuration failed";
-    return {};
-  }
+  std::map<std::string, double> by_name;
+  if (!sim::firmware_standing_posture(by_name, error)) return {};
   std::vector<double> q(static_cast<std::size_t>(p.num_joints()), 0.0);
-  for (int j = 0; j < model::kNjoints; ++j) {
-    const int b = p.description().body_of_joint(model::robot::kTables.bodies[j + 1].joint);
+  for (const auto& [joint, v] : by_name) {
+    const int b = p.description().body_of_joint(joint);
     if (b < 1) {
-      error = std::string("plant has no joint ") + model::robot::kTables.bodies[j + 1].joint;
+      error = "plant has no joint " + joint;
       return {};
     }
-    q[static_cast<std::size_t>(b - 1)] = q0(7 + j);
+    q[static_cast<std::size_t>(b - 1)] = v;
   }
   return q;
 }

@@ -8,7 +8,10 @@
 #include <thread>
 #include <ctime>
 #include <limits>
+#include <map>
 
+#include "fw/model/robot.hpp"
+#include "fw/wbc/robot_wbc.hpp"
 #include "toolchain/common/host_io.hpp"
 
 namespace cocarry::sim {
@@ -157,7 +160,63 @@ std::string RunSummary::to_json() const {
   return o.str();
 }
 
-std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
+void scenario_modes(const Scenario& sc, app::ModeCommand& initial, std::vector<ModeEvent>& events) {
+  initial = app::ModeCommand{};
+  events.clear();
+  for (const auto& m : sc.modes) {
+    if (m.t <= 0.0) initial = m.mode;
+    else events.push_back({m.t, m.mode});
+  }
+}
+
+void apply_scenario_tuning(const Scenario& sc, app::AppSettings<double>& s) {
+  const FirmwareTuning& tu = sc.tuning;
+  if (sc.carry) {
+    s.carry = sc.carry_settings;
+    if (!sc.carry_half_extents_given && sc.has_object) s.carry.task.half_extents = bounding_half_extents(sc.object);
+  }
+  if (tu.stabilizer >= 0) s.tick.stabilizer.enabled = tu.stabilizer == 1;
+  if (tu.torque_feedforward >= 0) s.torque_feedforward = tu.torque_feedforward == 1;
+  if (tu.external_forces >= 0) s.tick.wbc.external_forces = tu.external_forces == 1;
+  if (!std::isnan(tu.dcm_gain)) s.tick.stabilizer.dcm_gain = tu.dcm_gain;
+  if (!std::isnan(tu.zmp_gain)) s.tick.stabilizer.zmp_gain = tu.zmp_gain;
+  if (!std::isnan(tu.attitude_gain)) s.tick.stabilizer.attitude_gain = tu.attitude_gain;
+  if (!std::isnan(tu.step_gain)) s.tick.stabilizer.step_gain = tu.step_gain;
+  if (!std::isnan(tu.offset_leak_time)) s.tick.stabilizer.offset_leak_time = tu.offset_leak_time;
+  if (!std::isnan(tu.com_stiffness)) s.tick.wbc.com.stiffness = tu.com_stiffness;
+  if (!std::isnan(tu.grasp_weight)) s.tick.wbc.w_grasp = tu.grasp_weight;
+  if (!std::isnan(tu.grasp_stiffness)) s.tick.wbc.grasp.stiffness = tu.grasp_stiffness;
+  if (!std::isnan(tu.posture_weight)) s.tick.wbc.w_posture = tu.posture_weight;
+  if (!std::isnan(tu.posture_stiffness)) s.tick.wbc.posture.stiffness = tu.posture_stiffness;
+  if (!std::isnan(tu.follower_damping)) s.wpg.imp_damping[0] = s.wpg.imp_damping[1] = tu.follower_damping;
+}
+
+bool firmware_standing_posture(std::map<std::string, double>& posture, std::string& error) {
+  static model::RobotModel<double> m;
+  static model::RobotData<double> d;
+  model::RobotModel<double>::ConfigVector q0;
+  if (!ok(model::build_robot_model(m)) || !ok(wbc::robot_standing_configuration(m, d, q0))) {
+    error = "firmware model / standing configuration failed";
+    return false;
+  }
+  const model::RobotTables& t = model::robot::kTables;
+  for (int j = 0; j < model::kNjoints; ++j) posture[t.bodies[j + 1].joint] = q0(7 + j);
+  return true;
+}
+
+std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) { return create(sc, true, error); }
+
+std::unique_ptr<Runner> Runner::create_plant(const Scenario& sc, std::string& error) {
+  if (sc.controller == ControllerKind::kFirmware && sc.carry) {
+    // The carrying FSM's gripper command and the object's perception cross between the firmware
+    // and the plant outside the bus: they exist only when both run in this process.
+    error = sc.source + ": controller.carry: the carrying FSM runs with its plant in one process only";
+    return nullptr;
+  }
+  return create(sc, false, error);
+}
+
+std::unique_ptr<Runner> Runner::create(const Scenario& sc, bool with_firmware, std::string& error) {
   std::unique_ptr<Runner> r(new Runner());
   r->sc_ = sc;
   const std::string urdf = sc.urdf.empty() ? default_urdf_path() : sc.urdf;
@@ -169,42 +228,22 @@ std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) {
 
   // Postures: default standing posture, overridden by the scenario; the controller's target.
   std::map<std::string, double> posture = default_standing_posture();
-  if (sc.controller == ControllerKind::kFirmware) {
+  if (sc.controller == ControllerKind::kFirmware && with_firmware) {
     // The firmware in the loop; the robot is set down in its standing posture (as an operator
     // would before power-on; the start-up ramp covers the rest, scenario postures included).
     app::ModeCommand initial;
     std::vector<ModeEvent> events;
-    for (const auto& m : sc.modes) {
-      if (m.t <= 0.0) initial = m.mode;
-      else events.push_back({m.t, m.mode});
-    }
-    const FirmwareTuning& tu = sc.tuning;
-    auto tune = [&tu, &sc](app::AppSettings<double>& s) {
-      if (sc.carry) {
-        s.carry = sc.carry_settings;
-        if (!sc.carry_half_extents_given && sc.has_object) s.carry.task.half_extents = bounding_half_extents(sc.object);
-      }
-      if (tu.stabilizer >= 0) s.tick.stabilizer.enabled = tu.stabilizer == 1;
-      if (tu.torque_feedforward >= 0) s.torque_feedforward = tu.torque_feedforward == 1;
-      if (tu.external_forces >= 0) s.tick.wbc.external_forces = tu.external_forces == 1;
-      if (!std::isnan(tu.dcm_gain)) s.tick.stabilizer.dcm_gain = tu.dcm_gain;
-      if (!std::isnan(tu.zmp_gain)) s.tick.stabilizer.zmp_gain = tu.zmp_gain;
-      if (!std::isnan(tu.attitude_gain)) s.tick.stabilizer.attitude_gain = tu.attitude_gain;
-      if (!std::isnan(tu.step_gain)) s.tick.stabilizer.step_gain = tu.step_gain;
-      if (!std::isnan(tu.offset_leak_time)) s.tick.stabilizer.offset_leak_time = tu.offset_leak_time;
-      if (!std::isnan(tu.com_stiffness)) s.tick.wbc.com.stiffness = tu.com_stiffness;
-      if (!std::isnan(tu.grasp_weight)) s.tick.wbc.w_grasp = tu.grasp_weight;
-      if (!std::isnan(tu.grasp_stiffness)) s.tick.wbc.grasp.stiffness = tu.grasp_stiffness;
-      if (!std::isnan(tu.posture_weight)) s.tick.wbc.w_posture = tu.posture_weight;
-      if (!std::isnan(tu.posture_stiffness)) s.tick.wbc.posture.stiffness = tu.posture_stiffness;
-      if (!std::isnan(tu.follower_damping)) s.wpg.imp_damping[0] = s.wpg.imp_damping[1] = tu.follower_damping;
-    };
+    scenario_modes(sc, initial, events);
+    auto tune = [&sc](app::AppSettings<double>& s) { apply_scenario_tuning(sc, s); };
     r->mode_events_ = events;
     r->firmware_ = FirmwareLoop::create(r->board_, initial, sc.ramp_time, std::move(events), tune, error);
     if (!r->firmware_) return nullptr;
     if (!std::isnan(sc.baseline_t0)) r->metrics_.set_baseline(sc.baseline_t0, sc.baseline_t1);
     const model::RobotTables& t = model::robot::kTables;
     for (int j = 0; j < model::kNjoints; ++j) posture[t.bodies[j + 1].joint] = r->firmware_->app().standing_posture(j);
+  } else if (sc.controller == ControllerKind::kFirmware) {
+    // The plant of a firmware run in another process: set down in the same posture, from the model.
+    if (!firmware_standing_posture(posture, error)) return nullptr;
   }
   for (const auto& [k, v] : sc.posture) posture[k] = v;
   r->q0_.assign(static_cast<std::size_t>(n), 0.0);
@@ -317,14 +356,16 @@ void Runner::posture_hold(const hal::SensorFrame&, double t, hal::CommandFrame& 
 
 void Runner::plant_step(void* self) { static_cast<Runner*>(self)->plant_frame(); }
 
-void Runner::plant_frame() {
+void Runner::plant_frame() { plant_frame(port_); }
+
+void Runner::plant_frame(sil::PlantPort& port) {
   Plant& p = *plant_;
   // 1. Commands from the bus -> servos, 2. five 1 ms plant steps, 3. sensors -> bus frames.
-  port_.receive_commands(cmds_);
+  port.receive_commands(cmds_);
   plant_bus_.apply(cmds_, p);
   for (int k = 0; k < kStepsPerTick; ++k) p.step();
   plant_bus_.sense(p, sens_);
-  port_.send_sensors(sens_);
+  port.send_sensors(sens_);
 }
 
 void Runner::try_grasp() {

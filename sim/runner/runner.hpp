@@ -11,6 +11,7 @@
 #include <chrono>
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -130,9 +131,22 @@ struct RunSummary {
   std::string to_json() const;
 };
 
+/// The firmware's initial mode and its timed mode requests from the scenario's modes.
+void scenario_modes(const Scenario& sc, app::ModeCommand& initial, std::vector<ModeEvent>& events);
+/// The scenario's firmware settings (controller.tuning, controller.carry) onto the defaults.
+void apply_scenario_tuning(const Scenario& sc, app::AppSettings<double>& s);
+/// The firmware's standing posture (the posture its ramp goes to), by joint name; false and a
+/// message when the model cannot be built.
+bool firmware_standing_posture(std::map<std::string, double>& posture, std::string& error);
+
 class Runner {
  public:
   static std::unique_ptr<Runner> create(const Scenario& sc, std::string& error);
+  /// The plant side only (plant, object, stands, partner, pushes, scripted grasps), its bus
+  /// frames through plant_frame(port): the firmware of a firmware scenario runs in another
+  /// process (cocarry-fw). Refused (nullptr, message) for a carrying-FSM scenario: its gripper
+  /// command and perception are not on the bus.
+  static std::unique_ptr<Runner> create_plant(const Scenario& sc, std::string& error);
   ~Runner();
 
   void set_controller(Controller c) { controller_ = std::move(c); }
@@ -144,6 +158,9 @@ class Runner {
   RunSummary run(const RunOptions& options, RunLog* log);
   /// One 5 ms tick (exposed for tests).
   void tick();
+  /// One 5 ms plant frame on `port`: the received commands to the servos, five 1 ms steps (with
+  /// the partner, pushes and grasps), the sensors sent. A create_plant() runner's whole loop.
+  void plant_frame(sil::PlantPort& port);
 
   Plant& plant() { return *plant_; }
   CarriedObject* object() { return object_.get(); }
@@ -166,6 +183,7 @@ class Runner {
 
  private:
   Runner() : rec_port_(link_.controller_end()), board_(rec_port_), port_(link_.plant_end()) {}
+  static std::unique_ptr<Runner> create(const Scenario& sc, bool with_firmware, std::string& error);
   static void plant_step(void* self);
   void plant_frame();
   void before_step();

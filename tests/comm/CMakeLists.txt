@@ -46,7 +46,7 @@ if(TARGET cocarry-plant AND TARGET cocarry-fw)
 endif()
 if(TARGET test_comm_sil_dds)
   target_compile_definitions(test_comm_sil_dds PRIVATE COCARRY_PLANT="$<TARGET_FILE:cocarry-plant>"
-    COCARRY_FW="$<TARGET_FILE:cocarry-fw>")
+    COCARRY_FW="$<TARGET_FILE:cocarry-fw>" COCARRY_SCENARIOS="${PROJECT_SOURCE_DIR}/sim/scenarios")
   add_dependencies(test_comm_sil_dds cocarry-plant cocarry-fw)
 endif()
 

@@ -25,6 +25,7 @@
 #include "tests/comm/dds_test_env.hpp"
 #include "sim/dds/standing_plant.hpp"
 #include "sim/dds/telemetry_csv.hpp"
+#include "sim/runner/runner.hpp"
 
 extern char** environ;
 
@@ -59,6 +60,51 @@ struct Reference {
     r->plant->frame(*r->port);
   }
 };
+
+/// Runs cocarry-plant and cocarry-fw (extra arguments each) to the end; the firmware writes its
+/// telemetry to csv, each prints its JSON summary to *_out. Exit statuses in rc_plant, rc_fw.
+void run_two_processes(const std::vector<std::string>& plant_args, const std::vector<std::string>& fw_args,
+                       const std::string& csv, const std::string& plant_out, const std::string& fw_out, int& rc_plant,
+                       int& rc_fw, double& wall) {
+  const comm::DomainConfig cfg = cocarry::testing::test_domain();
+  setenv("COCARRY_DDS_DOMAIN", std::to_string(cfg.domain).c_str(), 1);
+  const auto spawn = [](const char* exe, std::vector<std::string> args, const std::string& out, pid_t& pid) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int rc = posix_spawn(&pid, exe, &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    return rc == 0;
+  };
+  std::vector<std::string> pa{"cocarry-plant"}, fa{"cocarry-fw"};
+  pa.insert(pa.end(), plant_args.begin(), plant_args.end());
+  fa.insert(fa.end(), fw_args.begin(), fw_args.end());
+  fa.push_back("--out");
+  fa.push_back(csv);
+  pid_t plant = -1, firmware = -1;
+  rc_plant = rc_fw = -1;
+  if (!spawn(COCARRY_PLANT, pa, plant_out, plant)) return;
+  const auto t1 = std::chrono::steady_clock::now();
+  if (!spawn(COCARRY_FW, fa, fw_out, firmware)) {
+    kill(plant, SIGTERM);
+    waitpid(plant, nullptr, 0);
+    return;
+  }
+  int st_fw = 0, st_plant = 0;
+  waitpid(firmware, &st_fw, 0);
+  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  waitpid(plant, &st_plant, 0);
+  rc_fw = WIFEXITED(st_fw) ? WEXITSTATUS(st_fw) : -1;
+  rc_plant = WIFEXITED(st_plant) ? WEXITSTATUS(st_plant) : -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
 
 /// The text from a key's value on ("com": [x, y, z] -> "[x, y, z]}...").
 std::string json_value(const std::string& s, const std::string& key) {
@@ -164,4 +210,84 @@ TEST(CommSilDds, TwoProcessRunMatchesTheInProcessRun) {
               "Largest telemetry difference %.3g\n",
               tick_us[tick_us.size() / 2], tick_us[tick_us.size() * 99 / 100], dds_median, dds_p99,
               dds_median - tick_us[tick_us.size() / 2], ref_wall, dds_wall, worst);
+}
+
+TEST(CommSilDds, AScenarioRunsInTwoProcessesAsInOne) {
+  // follow_partner's first 4 s: the 1 s ramp, the box grasped at its handles (the plant's scripted
+  // grasp), the partner pulling from 2 s on and the follower WPG (B = 100 N s/m from the
+  // scenario's tuning) walking after it. The plant side is the scenario runner's own
+  // (Runner::create_plant), the firmware side the runner's modes and tuning.
+  constexpr long kScenarioTicks = 800;
+  const std::string file = std::string(COCARRY_SCENARIOS) + "/follow_partner.yaml";
+  const std::string dir = ::testing::TempDir();
+  const std::string ref_csv = dir + "/sc_ref.csv", dds_csv = dir + "/sc_dds.csv";
+  sim::Scenario sc;
+  std::string error;
+  ASSERT_TRUE(sim::load_scenario(file, sc, error)) << error;
+  ASSERT_FALSE(sc.carry);
+  Eigen::Vector3d ref_com, ref_object;
+  {
+    std::unique_ptr<sim::Runner> r = sim::Runner::create(sc, error);
+    ASSERT_TRUE(r) << error;
+    ASSERT_NE(r->firmware(), nullptr);
+    std::FILE* f = std::fopen(ref_csv.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    silrun::write_csv_header(f);
+    for (long k = 0; k < kScenarioTicks; ++k) {
+      r->tick();
+      app::TelemetryRecord rec;
+      while (ok(r->firmware()->app().telemetry().pop(rec))) silrun::write_csv_row(f, rec);
+    }
+    std::fclose(f);
+    ref_com = r->plant().com();
+    ASSERT_NE(r->object(), nullptr);
+    ref_object = r->object()->pose().translation();
+    EXPECT_EQ(r->firmware()->app().phase(), app::Phase::kActive);
+  }
+  const std::string secs = std::to_string(0.005 * kScenarioTicks);
+  int rc_plant = -1, rc_fw = -1;
+  double wall = 0;
+  run_two_processes({"--scenario", file, "--seconds", secs}, {"--scenario", file, "--seconds", secs}, dds_csv,
+                    dir + "/sc_plant.json", dir + "/sc_fw.json", rc_plant, rc_fw, wall);
+  ASSERT_EQ(rc_fw, 0) << slurp(dir + "/sc_fw.json");
+  ASSERT_EQ(rc_plant, 0) << slurp(dir + "/sc_plant.json");
+  const auto a = read_csv(ref_csv), b = read_csv(dds_csv);
+  ASSERT_EQ(a.size(), static_cast<std::size_t>(kScenarioTicks));
+  ASSERT_EQ(b.size(), a.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size()) << "tick " << i;
+    for (std::size_t c = 0; c < a[i].size(); ++c) {
+      const double d = std::abs(a[i][c] - b[i][c]);
+      worst = std::max(worst, d);
+      ASSERT_LE(d, kTolerance) << "tick " << i << " column " << c;
+    }
+  }
+  const std::string plant_json = slurp(dir + "/sc_plant.json");
+  double cx = 0, cy = 0, cz = 0, ox = 0, oy = 0, oz = 0;
+  ASSERT_EQ(std::sscanf(json_value(plant_json, "com").c_str(), "[%lf, %lf, %lf", &cx, &cy, &cz), 3) << plant_json;
+  ASSERT_EQ(std::sscanf(json_value(plant_json, "object").c_str(), "[%lf, %lf, %lf", &ox, &oy, &oz), 3) << plant_json;
+  EXPECT_NEAR(cx, ref_com.x(), kTolerance);
+  EXPECT_NEAR(cz, ref_com.z(), kTolerance);
+  EXPECT_NEAR(ox, ref_object.x(), kTolerance);
+  EXPECT_NEAR(oy, ref_object.y(), kTolerance);
+  EXPECT_NEAR(oz, ref_object.z(), kTolerance);
+  std::printf("follow_partner 4 s in two processes: %.2f s wall, largest telemetry difference %.3g, object at "
+              "[%.4f %.4f %.4f] m\n", wall, worst, ox, oy, oz);
+}
+
+TEST(CommSilDds, ACarryingFsmScenarioIsRefusedByBothSides) {
+  const std::string file = std::string(COCARRY_SCENARIOS) + "/carry_stretcher.yaml";
+  int rc_plant = -1, rc_fw = -1;
+  double wall = 0;
+  const std::string dir = ::testing::TempDir();
+  run_two_processes({"--scenario", file, "--peer-timeout", "1"}, {"--scenario", file, "--peer-timeout", "1"},
+                    dir + "/fsm.csv", dir + "/fsm_plant.json", dir + "/fsm_fw.json", rc_plant, rc_fw, wall);
+  EXPECT_EQ(rc_plant, 1);
+  EXPECT_EQ(rc_fw, 2);
+  sim::Scenario sc;
+  std::string error;
+  ASSERT_TRUE(sim::load_scenario(file, sc, error)) << error;
+  EXPECT_EQ(sim::Runner::create_plant(sc, error), nullptr);
+  EXPECT_NE(error.find("controller.carry"), std::string::npos) << error;
 }

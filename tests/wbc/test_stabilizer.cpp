@@ -117,3 +117,30 @@ TEST(Stabilizer, MeasuredTiltCorrectsTheTorsoAndSaturates) {
   EXPECT_DOUBLE_EQ(st.update(in).torso_correction.x(), -0.1);
   EXPECT_TRUE(st.output().saturated);
 }
+
+TEST(Stabilizer, RetuneChangesTheGainKeepsTheStateAndRefusesBadGains) {
+  StabilizerSettings<double> cfg;
+  cfg.max_zmp_correction = 1.0;
+  Stabilizer<double> st;
+  EXPECT_EQ(st.retune(cfg), Status::kNotReady);  // before configure()
+  ASSERT_EQ(st.configure(cfg), Status::kOk);
+  auto in = standing(0.8);
+  in.com.x() = 0.01;
+  for (int k = 0; k < 10; ++k) st.update(in);
+  const Vec3 before = st.output().com_ref;  // an offset has built up
+  ASSERT_GT(std::abs(before.x() - in.com_ref.x()), 0.0);
+  StabilizerSettings<double> bad = cfg;
+  bad.dcm_gain = -1.0;
+  EXPECT_EQ(st.retune(bad), Status::kInvalidInput);
+  EXPECT_EQ(st.settings().dcm_gain, cfg.dcm_gain);
+  StabilizerSettings<double> next = cfg;
+  next.dcm_gain = 6.0;
+  ASSERT_EQ(st.retune(next), Status::kOk);
+  EXPECT_EQ(st.settings().dcm_gain, 6.0);
+  // The next correction uses the new gain on the same DCM error (the law of the first test).
+  const auto& out = st.update(in);
+  const double omega = std::sqrt(9.81 / 0.8);
+  EXPECT_NEAR(out.zmp_correction.x(), (1.0 + 6.0 / omega) * out.dcm_error.x(), 1e-15);
+  // The offset was not reset: the corrected reference moved on from where it was, not from zero.
+  EXPECT_GT(std::abs(out.com_ref.x() - in.com_ref.x()), 0.5 * std::abs(before.x() - in.com_ref.x()));
+}
