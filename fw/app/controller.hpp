@@ -129,7 +129,8 @@ class Controller {
   /// A run-time parameter update (parameters.hpp), checked again here: kInvalidInput (unknown id,
   /// not finite), kOutOfRange, kNotReady (safe stop; a speed limit below the mode in force, the
   /// pending one or the carrying FSM's leader velocity). A walking or stabilizer parameter takes
-  /// effect at the first double-support tick while active (pending until then), at once before;
+  /// effect at the first tick with a double-support reference while active (in kWholeBody, after
+  /// the reference is sampled; pending until then), at once before;
   /// a limit at once. Each value that takes effect advances parameter_revision().
   Status set_parameter(ParamId id, double value);
   /// The value in force (not a pending one).
@@ -189,7 +190,8 @@ class Controller {
     ModeLimits limits;
   };
   Tunables tunables() const { return {settings_.wpg, settings_.tick.stabilizer, settings_.mode_limits}; }
-  void apply_pending_parameters();
+  // Out of line: the copies of the settings it prepares stay off the whole-body task's frame.
+  __attribute__((noinline)) void apply_pending_parameters();
   static void write_parameter(Tunables& s, ParamId id, double value);
   static constexpr S kComHeightRate = S(0.015);  ///< [m/s] CoM height offset back to the WPG's c_z
   static constexpr S kComHeightLead = S(0.04);   ///< [m] saturation of the hands' height error the CoM follows
@@ -236,6 +238,7 @@ class Controller {
   std::uint32_t commands_applied_ = 0;
   double param_value_[kParamCount] = {};   ///< pending values (param_pending_)
   bool param_pending_[kParamCount] = {};
+  bool params_pending_ = false;            ///< any param_pending_
   std::uint32_t param_revision_ = 0;
 };
 

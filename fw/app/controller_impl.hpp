@@ -14,6 +14,7 @@ Status Controller<Board, S>::init(Board& board, const AppSettings<S>* settings) 
   command_ready_ = false;
   has_pending_ = false;
   for (int i = 0; i < kParamCount; ++i) param_pending_[i] = false;
+  params_pending_ = false;
   if (board.model_joint_count() != kNj) return Status::kInvalidInput;
   if (!ok(model::build_robot_model(model_))) return Status::kInvalidInput;
   if (!ok(wbc::robot_standing_configuration(model_, data_, q0_))) return Status::kInvalidInput;
@@ -132,7 +133,6 @@ Status Controller<Board, S>::estimate() {
 template <class Board, typename S>
 Status Controller<Board, S>::step_mode(const exec::FrameContext& ctx) {
   if (phase_ != Phase::kActive) return Status::kOk;
-  if (ref_.phase == wpg::SupportPhase::kDoubleSupport) apply_pending_parameters();
   if (carry_.enabled()) {
     // The carrying FSM: one step per tick; its mode becomes the pending request when it differs
     // from the mode in force (applied in double support below, like any mode request).
@@ -204,6 +204,10 @@ Status Controller<Board, S>::whole_body(const exec::FrameContext& ctx) {
   }
   if (phase_ != Phase::kActive) return Status::kOk;
   walking_.sample(to_wpg_us(ctx.frame_start), ref_);
+  // Run-time parameters wait for a double-support reference (the contact set does not change
+  // there): the stabilizer's gains act in this tick, the WPG's at its next plan. One flag test
+  // per tick otherwise (the tick's instruction count is a tracked figure).
+  if (params_pending_ && ref_.phase == wpg::SupportPhase::kDoubleSupport) apply_pending_parameters();
   if (carry_.enabled()) free_com_height();
   const wbc::TickOutput<S>& out = tick_.update(ref_, estimator_.output(), manip_, fsm_state());
   q_cmd_ = out.q_cmd;

@@ -66,12 +66,14 @@ Status Controller<Board, S>::set_parameter(ParamId id, double value) {
   }
   param_value_[i] = value;
   param_pending_[i] = true;
+  params_pending_ = true;
   if (phase_ != Phase::kActive) apply_pending_parameters();  // nothing runs yet: at once
   return Status::kOk;
 }
 
 template <class Board, typename S>
 void Controller<Board, S>::apply_pending_parameters() {
+  params_pending_ = false;
   bool walking = false, stabilizer = false;
   Tunables next = tunables();
   std::uint32_t n = 0;

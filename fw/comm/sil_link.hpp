@@ -29,6 +29,8 @@ class SilDdsEnd {
   Status send(std::uint64_t cycle);                    ///< the queued bytes as one sample
   /// The next sample within timeout (false: none). Samples of cycles below min_cycle are dropped.
   bool receive(cocarry_comm_BusCycle& out, std::uint64_t min_cycle, std::int64_t timeout_ns);
+  /// The next sample's fields outside the bus frames (kept from one send to the next).
+  cocarry_comm_BusCycle& outgoing() { return tx_; }
 
  private:
   dds_entity_t pp_ = 0, w_ = 0, r_ = 0, ws_ = 0;
@@ -51,6 +53,12 @@ class DdsBusPort final : public bus::BusPort {
   /// The plant's simulated time: the start of the current frame.
   hal::Nanoseconds now() const override { return now_; }
   std::uint64_t cycle() const { return cycle_; }
+  /// The side channel (sil.idl): the plant's last frame as received, the firmware's next answer.
+  const cocarry_comm_BusCycle& received() const { return rx_; }
+  void set_firmware_state(std::uint8_t gripper, std::uint8_t fsm_state) {
+    end_.outgoing().gripper = gripper;
+    end_.outgoing().fsm_state = fsm_state;
+  }
 
  private:
   SilDdsEnd end_;
@@ -73,6 +81,9 @@ class DdsPlantLink final : public bus::FrameLink {
   /// Waits for the firmware's commands answering the last frame sent (true), or timeout (false).
   bool wait_commands(hal::Nanoseconds timeout);
   std::uint64_t cycle() const { return cycle_; }
+  /// The side channel (sil.idl): the firmware's last answer, the plant's next frame.
+  const cocarry_comm_BusCycle& received() const { return rx_; }
+  cocarry_comm_BusCycle& outgoing() { return end_.outgoing(); }
 
  private:
   SilDdsEnd end_;

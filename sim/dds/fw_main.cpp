@@ -40,9 +40,8 @@ int main(int argc, char** argv) {
   std::vector<sim::ModeEvent> events;
   if (!o.scenario.empty()) {
     if (!sim::load_scenario(o.scenario, sc, error)) return std::fprintf(stderr, "cocarry-fw: %s\n", error.c_str()), 2;
-    if (sc.controller != sim::ControllerKind::kFirmware || sc.carry) {
-      std::fprintf(stderr, "cocarry-fw: %s: needs controller.kind firmware without controller.carry (the carrying FSM "
-                           "runs with its plant in one process only)\n", o.scenario.c_str());
+    if (sc.controller != sim::ControllerKind::kFirmware) {
+      std::fprintf(stderr, "cocarry-fw: %s: needs controller.kind firmware\n", o.scenario.c_str());
       return 2;
     }
     sim::scenario_modes(sc, initial, events);
@@ -62,6 +61,27 @@ int main(int argc, char** argv) {
   if (!ok(port->open(o.domain, hal::Nanoseconds(2'000'000'000), hal::Nanoseconds(static_cast<std::int64_t>(o.peer_timeout * 1e9)), &error))) {
     return std::fprintf(stderr, "cocarry-fw: %s\n", error.c_str()), 3;
   }
+  // A carrying-FSM scenario: the operator's timed requests and the plant's perception of the
+  // object reach the FSM after the board's wait (the perception came with the plant's frame),
+  // in the in-process runner's order (requests, then perception).
+  double t_frame = 0.0;
+  std::size_t next_request = 0;
+  if (!o.scenario.empty() && sc.carry) {
+    fw->set_before_read([&] {
+      while (next_request < sc.carry_events.size() && sc.carry_events[next_request].t <= t_frame + 1e-9) {
+        fw->app().carry_request(sc.carry_events[next_request++].request);
+      }
+      if (!sc.has_object) return;
+      const cocarry_comm_BusCycle& c = port->received();
+      app::PerceivedObject seen;
+      seen.valid = c.perceived;
+      seen.stamp_us = c.perceived_stamp_us;
+      seen.position = Eigen::Vector3d(c.perceived_position[0], c.perceived_position[1], c.perceived_position[2]);
+      seen.orientation = Eigen::Quaterniond(c.perceived_orientation[3], c.perceived_orientation[0],
+                                            c.perceived_orientation[1], c.perceived_orientation[2]);
+      fw->app().perceive_object(seen);
+    });
+  }
   static app::TimingRing timing;
   std::unique_ptr<comm::Bridge> bridge;
   if (o.bridge) {
@@ -78,7 +98,10 @@ int main(int argc, char** argv) {
   int rc = 0;
   for (; done < ticks; ++done) {
     const auto t0 = std::chrono::steady_clock::now();
-    const exec::FrameOutcome out = fw->step(0.005 * static_cast<double>(done));
+    t_frame = 0.005 * static_cast<double>(done);
+    const exec::FrameOutcome out = fw->step(t_frame);
+    // The gripper command and FSM state go to the plant with this frame's answer.
+    port->set_firmware_state(fw->app().gripper_command(), fw->app().last_record().fsm_state);
     wall_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     if (out.status != Status::kOk || port->cycle() != static_cast<std::uint64_t>(done + 1)) {
       std::fprintf(stderr, "cocarry-fw: frame %ld: %s (plant cycle %llu)\n", done, to_string(out.status),

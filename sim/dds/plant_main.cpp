@@ -45,8 +45,28 @@ int main(int argc, char** argv) {
     // The first answer may wait for the firmware's start-up; later ones come within a frame.
     const double wait_s = done == 1 ? o.peer_timeout : 2.0;
     if (done > 0 && !link->wait_commands(hal::Nanoseconds(static_cast<std::int64_t>(wait_s * 1e9)))) break;
-    if (standing) standing->frame(*port);
-    else scenario->plant_frame(*port);
+    if (standing) {
+      standing->frame(*port);
+      continue;
+    }
+    // The side channel (sil.idl), in the in-process runner's order: the firmware's last outputs,
+    // then the perception at this frame's start, then the frame.
+    if (done > 0) {
+      app::TelemetryRecord r;
+      r.fsm_state = link->received().fsm_state;
+      scenario->firmware_output(r, link->received().gripper);
+    }
+    const app::PerceivedObject seen = scenario->perception();
+    cocarry_comm_BusCycle& out = link->outgoing();
+    out.perceived = seen.valid;
+    out.perceived_stamp_us = seen.stamp_us;
+    for (int i = 0; i < 3; ++i) out.perceived_position[i] = seen.position(i);
+    const Eigen::Quaterniond& q = seen.orientation;
+    out.perceived_orientation[0] = q.x();
+    out.perceived_orientation[1] = q.y();
+    out.perceived_orientation[2] = q.z();
+    out.perceived_orientation[3] = q.w();
+    scenario->plant_frame(*port);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const sim::Plant& p = standing ? standing->plant() : scenario->plant();

@@ -8,6 +8,7 @@
 // Task times are measured on the simulating thread's CPU clock: a descheduled VM does not count
 // as a task's cost, and the watchdog sees the plant's own step time as the gap between frames.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,7 +48,9 @@ class FirmwareLoop {
     App* app = nullptr;
     std::int64_t last_ns[exec::kTaskCount] = {};
     std::uint64_t allocations = 0;  ///< inside the tasks since start (the plant's steps excluded)
+    std::function<void()> before_read;  ///< set_before_read()
     Status run_task(exec::TaskId id, const exec::FrameContext& ctx) {
+      if (id == exec::TaskId::kBoardRead && before_read) before_read();
       const AllocationProbe probe = allocation_probe();
       const std::uint64_t a0 = probe ? probe() : 0;
       const core::Nanoseconds t0 = ThreadCpuClock{}.now();
@@ -77,6 +80,10 @@ class FirmwareLoop {
 
   /// One minor frame at simulated time t (the board's wait steps the plant first).
   exec::FrameOutcome step(double t);
+  /// Called in every frame after the board's wait (the plant's frame is in) and before the
+  /// tasks: a two-process run's side channel (perception, operator requests) enters there, where
+  /// the in-process runner calls them before step().
+  void set_before_read(std::function<void()> f) { timed_.before_read = std::move(f); }
 
   App& app() { return *app_; }
   const App& app() const { return *app_; }

@@ -207,12 +207,6 @@ bool firmware_standing_posture(std::map<std::string, double>& posture, std::stri
 std::unique_ptr<Runner> Runner::create(const Scenario& sc, std::string& error) { return create(sc, true, error); }
 
 std::unique_ptr<Runner> Runner::create_plant(const Scenario& sc, std::string& error) {
-  if (sc.controller == ControllerKind::kFirmware && sc.carry) {
-    // The carrying FSM's gripper command and the object's perception cross between the firmware
-    // and the plant outside the bus: they exist only when both run in this process.
-    error = sc.source + ": controller.carry: the carrying FSM runs with its plant in one process only";
-    return nullptr;
-  }
   return create(sc, false, error);
 }
 
@@ -401,7 +395,7 @@ void Runner::before_step() {
   if (!object_) return;
   const double dt = plant_->settings().dt;
   if (sc_.grasp_by_gripper) {
-    if (firmware_) gripper_grasps();
+    if (firmware_ || sc_.controller == ControllerKind::kFirmware) gripper_grasps();
   } else if (!grasp_done_ && t >= sc_.grasp_time) {
     try_grasp();
   }
@@ -427,7 +421,8 @@ void Runner::before_step() {
 void Runner::gripper_grasps() {
   Plant& p = *plant_;
   const double t = p.time();
-  const std::uint8_t cmd = firmware_->app().gripper_command();
+  // In process the firmware's own; a plant-only runner's from firmware_output().
+  const std::uint8_t cmd = firmware_ ? firmware_->app().gripper_command() : gripper_;
   bool all = !sc_.grasp_hands.empty();
   int attached = 0;
   for (int id : hand_grasp_) attached += id >= 0 ? 1 : 0;
@@ -526,6 +521,15 @@ app::PerceivedObject Runner::perceive() const {
   o.position = rel.translation();
   o.orientation = Eigen::Quaterniond(rel.linear()).normalized();
   return o;
+}
+
+void Runner::firmware_output(const app::TelemetryRecord& rec, std::uint8_t gripper) {
+  gripper_ = gripper;
+  if (sc_.carry) track_carry(plant_->time(), rec);
+}
+
+app::PerceivedObject Runner::perception() const {
+  return sc_.carry && object_ ? perceive() : app::PerceivedObject{};
 }
 
 void Runner::track_carry(double t, const app::TelemetryRecord& rec) {

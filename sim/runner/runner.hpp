@@ -145,7 +145,7 @@ class Runner {
   /// The plant side only (plant, object, stands, partner, pushes, scripted grasps), its bus
   /// frames through plant_frame(port): the firmware of a firmware scenario runs in another
   /// process (cocarry-fw). Refused (nullptr, message) for a carrying-FSM scenario: its gripper
-  /// command and perception are not on the bus.
+  /// command, FSM state and perception then cross through firmware_output() / perception().
   static std::unique_ptr<Runner> create_plant(const Scenario& sc, std::string& error);
   ~Runner();
 
@@ -161,6 +161,12 @@ class Runner {
   /// One 5 ms plant frame on `port`: the received commands to the servos, five 1 ms steps (with
   /// the partner, pushes and grasps), the sensors sent. A create_plant() runner's whole loop.
   void plant_frame(sil::PlantPort& port);
+  /// The firmware's record of the tick just run (in process: every record; create_plant(): the
+  /// gripper command and FSM state from the other process): the carrying figures and the
+  /// partner's script follow the FSM, the gripper model the command.
+  void firmware_output(const app::TelemetryRecord& rec, std::uint8_t gripper);
+  /// This frame's perception of the object (carrying-FSM scenarios with an object; else invalid).
+  app::PerceivedObject perception() const;
 
   Plant& plant() { return *plant_; }
   CarriedObject* object() { return object_.get(); }
@@ -216,6 +222,7 @@ class Runner {
   bool grasp_done_ = false;
   // carrying FSM runs
   std::vector<int> hand_grasp_;          ///< per sc_.grasp_hands: attachment id or -1
+  std::uint8_t gripper_ = 0;             ///< create_plant(): the firmware's gripper command (firmware_output())
   std::size_t next_carry_event_ = 0;
   int fsm_state_ = -1;                   ///< last telemetry fsm_state
   double t_robot_closed_ = -1, t_release_ = -1, t_carry_ = -1;

@@ -118,15 +118,10 @@ TEST(CommandsInTick, ParameterUpdatesAreCheckedAppliedAndReported) {
   EXPECT_EQ(p.param_pending, 1u << static_cast<int>(app::ParamId::kZmpMarginX));
   EXPECT_TRUE(a.parameter_pending(app::ParamId::kZmpMarginX));
   EXPECT_EQ(a.walking().generator().settings().margin_x, a.settings().wpg.margin_x);  // not yet
-  std::uint8_t support_before = 0;
-  const bool applied = run_until(a, t, 200, [&](const app::TelemetryRecord& x) {
-    if (x.param_revision == rev + 1) return true;
-    support_before = x.support;
-    return false;
-  });
+  const bool applied = run_until(a, t, 200, [&](const app::TelemetryRecord& x) { return x.param_revision == rev + 1; });
   ASSERT_TRUE(applied);
-  // Applied in the tick after a double-support reference (the mode-change rule).
-  EXPECT_EQ(support_before, static_cast<std::uint8_t>(wpg::SupportPhase::kDoubleSupport));
+  // Applied in a tick whose reference is in double support.
+  EXPECT_EQ(a.last_record().support, static_cast<std::uint8_t>(wpg::SupportPhase::kDoubleSupport));
   EXPECT_EQ(a.last_record().param_pending, 0u);
   EXPECT_EQ(a.walking().generator().settings().margin_x, 0.03);
   EXPECT_EQ(a.last_record().params[static_cast<int>(app::ParamId::kZmpMarginX)], 0.03);

@@ -276,18 +276,80 @@ TEST(CommSilDds, AScenarioRunsInTwoProcessesAsInOne) {
               "[%.4f %.4f %.4f] m\n", wall, worst, ox, oy, oz);
 }
 
-TEST(CommSilDds, ACarryingFsmScenarioIsRefusedByBothSides) {
+TEST(CommSilDds, ACarryingFsmScenarioRunsInTwoProcessesUpToTheLift) {
+  // carry_stretcher: the operator's start at 2 s, the walk to the stretcher's rear handles, the
+  // pregrasp, the squeeze (the plant's gripper model closes on the firmware's gripper command)
+  // and 0.5 s of the lift with the partner: the carrying FSM's side channel (gripper, FSM state
+  // to the plant; the object's perception to the firmware) crosses with the bus frames.
   const std::string file = std::string(COCARRY_SCENARIOS) + "/carry_stretcher.yaml";
-  int rc_plant = -1, rc_fw = -1;
-  double wall = 0;
   const std::string dir = ::testing::TempDir();
-  run_two_processes({"--scenario", file, "--peer-timeout", "1"}, {"--scenario", file, "--peer-timeout", "1"},
-                    dir + "/fsm.csv", dir + "/fsm_plant.json", dir + "/fsm_fw.json", rc_plant, rc_fw, wall);
-  EXPECT_EQ(rc_plant, 1);
-  EXPECT_EQ(rc_fw, 2);
+  const std::string ref_csv = dir + "/fsm_ref.csv", dds_csv = dir + "/fsm_dds.csv";
   sim::Scenario sc;
   std::string error;
   ASSERT_TRUE(sim::load_scenario(file, sc, error)) << error;
-  EXPECT_EQ(sim::Runner::create_plant(sc, error), nullptr);
-  EXPECT_NE(error.find("controller.carry"), std::string::npos) << error;
+  ASSERT_TRUE(sc.carry);
+  long ticks = 0;
+  Eigen::Vector3d ref_object;
+  {
+    std::unique_ptr<sim::Runner> r = sim::Runner::create(sc, error);
+    ASSERT_TRUE(r) << error;
+    std::FILE* f = std::fopen(ref_csv.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    silrun::write_csv_header(f);
+    long lift_tick = -1;
+    for (long k = 0; k < 6000 && (lift_tick < 0 || k < lift_tick + 100); ++k, ++ticks) {
+      r->tick();
+      app::TelemetryRecord rec;
+      while (ok(r->firmware()->app().telemetry().pop(rec))) {
+        silrun::write_csv_row(f, rec);
+        r->firmware_output(rec, r->firmware()->app().gripper_command());  // as Runner::run()
+        if (lift_tick < 0 && rec.fsm_state == static_cast<std::uint8_t>(fsm::State::kLift)) lift_tick = k;
+      }
+    }
+    std::fclose(f);
+    ASSERT_GT(lift_tick, 0) << "the in-process run never lifted";
+    ref_object = r->object()->pose().translation();
+    std::printf("carry_stretcher: lift at %.3f s, compared up to %.3f s\n", 0.005 * static_cast<double>(lift_tick),
+                0.005 * static_cast<double>(ticks));
+  }
+  const std::string secs = std::to_string(0.005 * static_cast<double>(ticks));
+  int rc_plant = -1, rc_fw = -1;
+  double wall = 0;
+  run_two_processes({"--scenario", file, "--seconds", secs}, {"--scenario", file, "--seconds", secs}, dds_csv,
+                    dir + "/fsm_plant.json", dir + "/fsm_fw.json", rc_plant, rc_fw, wall);
+  ASSERT_EQ(rc_fw, 0) << slurp(dir + "/fsm_fw.json");
+  ASSERT_EQ(rc_plant, 0) << slurp(dir + "/fsm_plant.json");
+  const auto a = read_csv(ref_csv), b = read_csv(dds_csv);
+  ASSERT_EQ(a.size(), static_cast<std::size_t>(ticks));
+  ASSERT_EQ(b.size(), a.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size()) << "tick " << i;
+    for (std::size_t c = 0; c < a[i].size(); ++c) {
+      const double d = std::abs(a[i][c] - b[i][c]);
+      worst = std::max(worst, d);
+      ASSERT_LE(d, kTolerance) << "tick " << i << " column " << c;
+    }
+  }
+  EXPECT_EQ(b.back()[9], static_cast<double>(fsm::State::kLift));  // fsm_state column
+  EXPECT_EQ(b.back()[10], static_cast<double>(app::kGripRight | app::kGripLeft));
+  const std::string plant_json = slurp(dir + "/fsm_plant.json");
+  double ox = 0, oy = 0, oz = 0;
+  ASSERT_EQ(std::sscanf(json_value(plant_json, "object").c_str(), "[%lf, %lf, %lf", &ox, &oy, &oz), 3) << plant_json;
+  EXPECT_NEAR(ox, ref_object.x(), kTolerance);
+  EXPECT_NEAR(oy, ref_object.y(), kTolerance);
+  EXPECT_NEAR(oz, ref_object.z(), kTolerance);
+  std::printf("carry_stretcher %.2f s in two processes: %.2f s wall, largest telemetry difference %.3g, stretcher at "
+              "[%.4f %.4f %.4f] m\n", 0.005 * static_cast<double>(ticks), wall, worst, ox, oy, oz);
+}
+
+TEST(CommSilDds, BadScenariosAreRefusedByBothSides) {
+  const std::string dir = ::testing::TempDir();
+  int rc_plant = -1, rc_fw = -1;
+  double wall = 0;
+  run_two_processes({"--scenario", dir + "/no_such.yaml", "--peer-timeout", "1"},
+                    {"--scenario", std::string(COCARRY_SCENARIOS) + "/stand.yaml", "--peer-timeout", "1"},
+                    dir + "/bad.csv", dir + "/bad_plant.json", dir + "/bad_fw.json", rc_plant, rc_fw, wall);
+  EXPECT_EQ(rc_plant, 1);  // cannot load the file
+  EXPECT_EQ(rc_fw, 2);     // not a firmware scenario (posture hold)
 }
