@@ -55,19 +55,20 @@ function(cocarry_host_library name)
   target_link_libraries(${name} PUBLIC cocarry_build_flags cocarry::eigen ${ARG_DEPS})
 endfunction()
 
-# cocarry_add_test(<name> SOURCES files... [DEPS targets...] [LABELS labels...] [TIMEOUT s])
+# cocarry_add_test(<name> SOURCES files... [DEPS targets...] [LABELS labels...] [TIMEOUT s] [ARGS args...])
 # One GoogleTest executable = one CTest test. Cross builds run it through qemu
 # (CMAKE_CROSSCOMPILING_EMULATOR). Label "slow" marks tests skipped under emulation,
-# "host" marks tests that need host-only dependencies (Bullet, urdfdom, DDS).
+# "host" marks tests that need host-only dependencies (Bullet, urdfdom, DDS). ARGS are passed to the
+# executable (e.g. a --gtest_filter when one executable backs two CTest entries).
 function(cocarry_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS;ARGS" ${ARGN})
   if(NOT COCARRY_BUILD_TESTS)
     return()
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_link_libraries(${name} PRIVATE cocarry_build_flags cocarry::eigen ${ARG_DEPS} GTest::gtest_main)
-  add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
+  add_test(NAME ${name} COMMAND ${name} --gtest_color=no ${ARG_ARGS})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()

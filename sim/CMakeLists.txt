@@ -41,7 +41,9 @@ cocarry_host_library(cocarry_sil_record SOURCES
 
 cocarry_host_library(cocarry_sim_runner SOURCES
   runner/scenario.cpp
+  runner/scenario_list.cpp
   runner/runner.cpp
+  runner/runner_frames.cpp
   runner/run_log.cpp
   runner/static_compensation.cpp
   runner/firmware_loop.cpp

@@ -1,15 +1,20 @@
-// cocarry-sil: runs a SIL scenario against the Bullet plant.
+// cocarry-sil: runs a SIL scenario against the Bullet plant, or lists the shipped scenarios.
+//   cocarry-sil list [--dir DIR]
 //   cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE] [--timing]
-// writes DIR/log.csv (one row per logged 5 ms tick) and DIR/summary.json.
+// writes DIR/log.csv (one row per logged 5 ms tick), DIR/summary.json and the animation's
+// DIR/frames.csv (10 fps) + DIR/skeleton.json.
 // Exit status (docs/sim.md "Exit status"): 0 ok, 1 the robot fell, 2 bad usage / scenario / robot,
 // 3 cannot write the output, 4 stopped by the tip-over guard, 5 firmware safe stop,
 // 6 the simulation diverged (non-finite plant state: no figure of the run can be trusted).
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/runner.hpp"
+#include "sim/runner/scenario_list.hpp"
 #include "toolchain/common/host_io.hpp"
 
 namespace {
@@ -18,9 +23,11 @@ constexpr int kExitOk = 0, kExitFell = 1, kExitUsage = 2, kExitOutput = 3, kExit
               kExitDiverged = 6, kExitDegraded = 7;
 
 void print_usage(std::ostream& o) {
-  o << "usage: cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE] [--timing]\n"
+  o << "usage: cocarry-sil list [--dir DIR]\n"
+       "       cocarry-sil run SCENARIO.yaml --out DIR [--realtime] [--quiet] [--duration S] [--record FILE] [--timing]\n"
+       "  list           the scenarios of DIR (default: the shipped sim/scenarios), one line each\n"
        "  SCENARIO.yaml  a scenario file (see sim/scenarios/, docs/sim.md)\n"
-       "  --out DIR      output folder (created; must be writable): log.csv, summary.json\n"
+       "  --out DIR      output folder (created; must be writable): log.csv, summary.json, frames.csv, skeleton.json\n"
        "  --realtime     free-running: pace the simulation to the wall clock\n"
        "  --quiet        no progress output\n"
        "  --duration S   override the scenario's duration [s], a number in (0, 3600]\n"
@@ -41,6 +48,31 @@ int usage_error(const std::string& message) {
   return kExitUsage;
 }
 
+// cocarry-sil list: every scenario of the folder must parse and describe itself, else nothing is
+// listed (a catalogue with a broken entry would hide it).
+int list_command(cocarry::hostio::Options& o) {
+  std::string dir = COCARRY_SIM_SCENARIO_DIR, a;
+  while (o.next(a)) {
+    if (a == "--dir") {
+      if (!o.value(a, dir)) return usage_error(o.error());
+      if (dir.empty()) return usage_error("--dir: empty folder name");
+    } else if (a.size() > 1 && a[0] == '-') {
+      o.unknown(a);
+      return usage_error(o.error());
+    } else {
+      return usage_error("list: unexpected argument '" + a + "' (a folder is given with --dir)");
+    }
+  }
+  std::vector<cocarry::sim::ScenarioEntry> entries;
+  std::vector<std::string> errors;
+  if (!cocarry::sim::list_scenarios(dir, entries, errors)) {
+    for (const auto& e : errors) std::cerr << "cocarry-sil: list: " << e << "\n";
+    return kExitUsage;
+  }
+  std::cout << cocarry::sim::format_scenario_list(entries);
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,12 +82,13 @@ int main(int argc, char** argv) {
   set_allocation_probe(+[]() -> std::uint64_t { return cocarry::testing::allocation_totals().allocations; });
   hio::Options o(argc, argv, 1);
   std::string command;
-  if (!o.next(command)) return usage_error("missing command (run)");
+  if (!o.next(command)) return usage_error("missing command (run or list)");
   if (command == "--help" || command == "-h") {
     print_usage(std::cout);
     return kExitOk;
   }
-  if (command != "run") return usage_error("unknown command '" + command + "' (expected run)");
+  if (command == "list") return list_command(o);
+  if (command != "run") return usage_error("unknown command '" + command + "' (expected run or list)");
   std::string scenario_path, out_dir, record_path, a;
   bool realtime = false, quiet = false, timing = false;
   double duration = -1;
@@ -120,7 +153,8 @@ int main(int argc, char** argv) {
   RunOptions opt;
   opt.realtime = realtime;
   opt.progress = quiet ? nullptr : &std::cerr;
-  RunLog log;
+  RunLog log, frames;
+  opt.frames = &frames;
   const RunSummary s = runner->run(opt, &log);
   if (!runner->finish_recording(error)) {
     std::cerr << "cocarry-sil: " << error << "\n";
@@ -131,13 +165,19 @@ int main(int argc, char** argv) {
     std::cerr << "cocarry-sil: cannot write " << csv << "\n";
     return kExitOutput;
   }
+  // The animation's input (plot_run.py): frames.csv at 10 fps and the skeleton it is drawn with.
+  const std::string frames_csv = out_dir + "/frames.csv", skeleton = out_dir + "/skeleton.json";
+  if (!frames.write_csv(frames_csv)) {
+    std::cerr << "cocarry-sil: cannot write " << frames_csv << "\n";
+    return kExitOutput;
+  }
   const std::string text = s.to_json();
-  {
-    std::ofstream f(json);
-    f << text;
+  for (const auto& [path, body] : {std::pair<std::string, std::string>{json, text}, {skeleton, runner->skeleton_json(opt.frames_every_ticks)}}) {
+    std::ofstream f(path);
+    f << body;
     f.close();
     if (!f) {
-      std::cerr << "cocarry-sil: cannot write " << json << "\n";
+      std::cerr << "cocarry-sil: cannot write " << path << "\n";
       return kExitOutput;
     }
   }

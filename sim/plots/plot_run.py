@@ -9,7 +9,9 @@ Firmware runs (columns fw_*) add com_zmp.png (CoM and ZMP reference vs achieved,
 footsteps.png (feet and CoM from above), interaction.png (partner force, h_ext the firmware
 estimates) and task_times.png (execution time of each executive task per tick). Carrying-FSM runs
 (fsm_state >= 0) add carry.png (FSM state, gripper command, object height and partner force).
-Needs only python3-matplotlib (Debian).
+Then, when the run wrote frames.csv, animation.gif: the robot, the object and the partner from the
+side and from above (animate_run.py; --no-animation skips it).
+Needs python3-matplotlib and python3-pil (Debian).
 """
 import argparse
 import csv
@@ -20,6 +22,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from animate_run import FSM_STATES, animate  # noqa: E402  (beside this script)
 
 
 def load(path):
@@ -42,6 +46,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir", help="folder written by cocarry-sil run ... --out DIR")
     ap.add_argument("--out", help="where to write the PNGs (default: RUN_DIR/plots)")
+    ap.add_argument("--no-animation", action="store_true", help="PNGs only (no animation.gif)")
     a = ap.parse_args()
     log = os.path.join(a.run_dir, "log.csv")
     if not os.path.exists(log):
@@ -118,6 +123,8 @@ def main():
     save(fig, out, "joints.png")
     if "fw_com_ref_x" in c:
         plot_firmware(c, t, out)
+    if not a.no_animation and os.path.exists(os.path.join(a.run_dir, "frames.csv")):
+        animate(a.run_dir, os.path.join(out, "animation.gif"))
 
 
 def plot_firmware(c, t, out):
@@ -175,8 +182,7 @@ def plot_firmware(c, t, out):
     save(fig, out, "task_times.png")
 
     if "fsm_state" in c and max(c["fsm_state"]) >= 0:
-        names = ["idle", "walk_to_object", "pregrasp", "squeeze", "lift", "carry", "place", "release",
-                 "safe_stop", "safe_hold"]
+        names = FSM_STATES
         fig, ax = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
         ax[0].step(t, c["fsm_state"], where="post", label="FSM state")
         ax[0].step(t, [g - 1.5 for g in c["fsm_gripper"]], where="post", lw=0.8, label="gripper command - 1.5")

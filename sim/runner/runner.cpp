@@ -9,6 +9,7 @@
 #include <ctime>
 #include <limits>
 
+#include "sim/runner/palm.hpp"
 #include "toolchain/common/host_io.hpp"
 
 namespace cocarry::sim {
@@ -17,13 +18,6 @@ namespace {
 constexpr double kTickSeconds = hal::kFramePeriod.seconds();  // the controller tick (fw/core/time.hpp)
 constexpr int kStepsPerTick = 5;  // controller tick / 1 ms plant step
 static_assert(hal::kFramePeriod == hal::Nanoseconds::from_millis(kStepsPerTick), "1 ms plant steps per tick");
-
-Eigen::Isometry3d palm_offset(bool right) {
-  // rsdf/jvrc1/{r,l}_wrist.rsdf gripper surface origin in the wrist (= F/T sensor) frame.
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(0.0, right ? 0.0085 : -0.0085, -0.095);
-  return t;
-}
 
 Eigen::Vector3d rpy_of(const Eigen::Matrix3d& R) {
   return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
@@ -806,6 +800,8 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
   sum.object_weight = object_ ? object_->spec().mass * g : 0.0;
   const long ticks = std::lround(sc_.duration / kTickSeconds);
   if (log) log_columns(*log);
+  const int frame_every = std::max(1, options.frames_every_ticks);
+  if (options.frames) frame_columns(*options.frames);
   const Eigen::Vector3d rf0 = p.frame_pose("rfsensor").translation(), lf0 = p.frame_pose("lfsensor").translation();
   const double base_z0 = p.robot().body_pose(0).translation().z();
   double ankle_acc = 0, wrist_acc = 0, hf_acc[3] = {0, 0, 0};
@@ -879,6 +875,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
       ++window;
     }
     if (log && k % sc_.log_every_ticks == 0) log_row(*log);
+    if (options.frames && k % frame_every == 0) frame_row(*options.frames);
     if (options.realtime && !realtime_) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds((k + 1) * hal::count_ns(hal::kFramePeriod)));
     if (options.progress && t - last_progress >= options.progress_every - 1e-9) {
       last_progress = t;

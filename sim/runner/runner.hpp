@@ -38,6 +38,10 @@ struct RunOptions {
   bool realtime = false;          ///< free-running: pace ticks to the wall clock (timing tests)
   std::ostream* progress = nullptr;  ///< progress lines (sim time, real-time factor); nullptr = quiet
   double progress_every = 1.0;    ///< [s] of simulated time between progress lines
+  /// The animation's frames (runner_frames.cpp: link origins, palms, soles, object pose, the
+  /// partner's hand), one row every `frames_every_ticks` ticks; nullptr = none.
+  RunLog* frames = nullptr;
+  int frames_every_ticks = 20;    ///< 20 x 5 ms: 10 frames per second
 };
 
 /// Per-task execution times of the firmware's executive (its perf counters) [us].
@@ -163,6 +167,9 @@ class Runner {
   /// the executive's real-time driver instead of the lockstep one. false with a message.
   bool use_realtime_driver(std::string& error);
   const RealtimeFirmware* realtime_firmware() const { return realtime_.get(); }
+  /// What the animation needs besides frames.csv: body names and parents (the stick figure's
+  /// bones), the object's kind and size, the stands, the frame period.
+  std::string skeleton_json(int frames_every_ticks) const;
 
  private:
   Runner() : rec_port_(link_.controller_end()), board_(rec_port_), port_(link_.plant_end()) {}
@@ -179,6 +186,8 @@ class Runner {
   void finish_carry(RunSummary& sum) const;
   void log_columns(RunLog& log) const;
   void log_row(RunLog& log) const;
+  void frame_columns(RunLog& log) const;
+  void frame_row(RunLog& log) const;
   void log_firmware_columns(std::vector<std::string>& c) const;
   void log_firmware_row(std::vector<double>& r) const;
   void fill_firmware_summary(RunSummary& sum) const;

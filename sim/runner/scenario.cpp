@@ -32,6 +32,8 @@ constexpr double kMaxSize = 10;           ///< [m] object dimensions, handle off
 constexpr double kMaxMass = 1000;         ///< [kg]
 constexpr double kMaxForce = 1e4;         ///< [N] pushes, scripted forces
 constexpr double kMaxGain = 1e6;          ///< stiffness [N/m], damping [N s/m] and the like
+constexpr std::size_t kMaxDescription = 160;  ///< one line of cocarry-sil list
+constexpr int kMaxBaseDepth = 4;          ///< overlays of overlays: deeper is a cycle or a mess
 
 // The scalar as a finite number in `range`; the message names the key and what was wrong.
 double as_number(const YAML::Node& n, const std::string& key, const Range& range = Range::any()) {
@@ -442,6 +444,12 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
     sc.name = as_string(s.get("name"), "name");
     if (sc.name.empty() || sc.name.size() > 200) fail(s.get("name"), "key 'name': must be 1 to 200 characters");
   }
+  if (s.has("description")) {
+    sc.description = as_string(s.get("description"), "description");
+    if (sc.description.empty() || sc.description.size() > kMaxDescription ||
+        sc.description.find('\n') != std::string::npos)
+      fail(s.get("description"), "key 'description': must be one line of 1 to " + std::to_string(kMaxDescription) + " characters");
+  }
   if (!s.has("duration")) fail(root, "missing key 'duration'");
   sc.duration = s.number("duration", 10.0, Range::positive(kMaxDuration));
   if (s.has("robot")) {
@@ -559,15 +567,58 @@ std::map<std::string, double> default_standing_posture() {
   return p;
 }
 
-bool parse_scenario(const std::string& text, const std::string& source, Scenario& out, std::string& error) {
+namespace {
+
+// An overlay's keys merged into its base: mappings key by key, any other value (a number, a list
+// such as human.pauses) replaced whole. The base's name and description are dropped: a variant
+// names and describes itself (else it would be listed as its base).
+YAML::Node merge_overlay(const YAML::Node& base, const YAML::Node& over, const std::string& path) {
+  if (!base.IsMap() || !over.IsMap()) return over;
+  check_keys(over, path);
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : base) {
+    const std::string k = kv.first.Scalar();
+    if (path.empty() && (k == "name" || k == "description")) continue;
+    if (!over[k]) out.force_insert(kv.first, kv.second);
+  }
+  for (const auto& kv : over) {
+    const std::string k = kv.first.Scalar();
+    if (path.empty() && k == "base") continue;
+    const YAML::Node b = base[k];
+    out.force_insert(kv.first, b ? merge_overlay(b, kv.second, path.empty() ? k : path + "." + k) : kv.second);
+  }
+  return out;
+}
+
+// Parses `text`; `root` is the document after resolving its base chain (depth = overlays above).
+bool parse_at(const std::string& text, const std::string& source, int depth, YAML::Node& root, Scenario& out,
+              std::string& error) {
   out = Scenario{};
   out.source = source;
   auto slash = source.find_last_of('/');
   out.name = source.substr(slash == std::string::npos ? 0 : slash + 1);
   try {
     if (text.find('\0') != std::string::npos) throw ParseError{"not a text file (contains NUL bytes)", 1};
-    const YAML::Node root = YAML::Load(text);
+    root = YAML::Load(text);
     if (!root || root.IsNull()) throw ParseError{"empty scenario (no keys; 'duration' is required)", 1};
+    if (root.IsMap() && root["base"]) {
+      const YAML::Node b = root["base"];
+      const std::string file = as_string(b, "base");
+      if (file.empty()) fail(b, "key 'base': empty file name");
+      if (depth >= kMaxBaseDepth)
+        fail(b, "key 'base': more than " + std::to_string(kMaxBaseDepth) + " levels of bases (a cycle?)");
+      // Relative to the overlay's folder, so a variant names its base as it sits beside it.
+      const std::string path = file[0] == '/' || slash == std::string::npos ? file : source.substr(0, slash + 1) + file;
+      std::string base_text, why;
+      YAML::Node base_root;
+      Scenario base_sc;
+      // The base is checked on its own first: its errors name its file and line.
+      if (!hostio::read_text_file(path, base_text, why, kMaxScenarioBytes) ||
+          !parse_at(base_text, path, depth + 1, base_root, base_sc, why))
+        fail(b, "key 'base': " + why);
+      root = merge_overlay(base_root, root, "");
+      out.base = path;
+    }
     parse_root(root, out);
   } catch (const ParseError& e) {
     error = source + ":" + std::to_string(e.line) + ": " + e.message;
@@ -580,6 +631,13 @@ bool parse_scenario(const std::string& text, const std::string& source, Scenario
     return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool parse_scenario(const std::string& text, const std::string& source, Scenario& out, std::string& error) {
+  YAML::Node root;
+  return parse_at(text, source, 0, root, out, error);
 }
 
 bool check_scenario(const Scenario& sc, std::string& error) {

@@ -76,7 +76,9 @@ struct Push {
 
 struct Scenario {
   std::string name;
+  std::string description;            ///< one line: what the scenario shows (cocarry-sil list)
   std::string source;                 ///< file it was read from
+  std::string base;                   ///< the base scenario's path if this one is an overlay ("base:")
   double duration = 10.0;             ///< [s]
   // robot
   std::string urdf;                   ///< "" = JVRC-1

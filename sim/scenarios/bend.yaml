@@ -1,6 +1,7 @@
 # Bending: the posture controller lowers the pelvis and pitches the torso forward with the arms
 # reaching down (benchmark case "bending").
 name: bend
+description: "posture hold: the pelvis lowers and the torso pitches forward, arms reaching down (benchmark: bending)"
 duration: 10.0
 controller:
   kind: posture_hold

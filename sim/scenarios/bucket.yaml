@@ -3,6 +3,7 @@
 # Both grip by a point grasp / with no angular stiffness, so the split of the weight follows from
 # the moment balance (test_sim_statics); the robot's right arm hangs in the standing posture.
 name: bucket
+description: "posture hold: a 6 kg bucket's handle shared by the robot's right hand and the partner, side by side (statics)"
 duration: 10.0
 object:
   kind: bucket

@@ -1,6 +1,7 @@
 # A 5 kg box held in front with both hands (grasp welds once the squeeze completes), the human
 # partner holds its far end as a compliant follower (benchmark case "carrying with the partner").
 name: carry_box
+description: "posture hold: a 5 kg box in both hands, the partner holds its far end as a compliant follower (benchmark)"
 duration: 10.0
 robot:
   posture:

@@ -3,6 +3,7 @@
 # the hands pitched up in front of it. Held by contact and friction only: no grasp constraint.
 # Load path: forearms (ELBOW_Y links) carry the weight, the chest stops it, the wrists carry ~0.
 name: carry_box_front_wrap
+description: "posture hold: a 5 kg box hugged to the chest, cradled on the forearms by contact and friction (body grasp)"
 duration: 10.0
 robot:
   posture:

@@ -5,6 +5,7 @@
 # the partner, who then walks 0.1 m/s along +y and stops 27 s into the carry; the robot follows,
 # its mission asks for the place after 2.2 m; place, release.
 name: carry_bucket
+description: "carrying FSM, bucket (near, side-side, right hand), robot following the partner 2.2 m; place, release"
 duration: 75.0
 controller:
   kind: firmware

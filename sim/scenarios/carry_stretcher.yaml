@@ -6,6 +6,7 @@
 # into it (about 2.4 m walked); at 50 s the operator asks for the place: the robot stands, and
 # once quasi-static, places the stretcher on the bench and releases it.
 name: carry_stretcher
+description: "carrying FSM, stretcher (far, front-back, both hands), robot following; the partner pauses 2 s (Fig. 12); place on the bench"
 duration: 60.0
 controller:
   kind: firmware

@@ -6,6 +6,7 @@
 # at 0.1 m/s (the partner is a compliant follower walking backwards), stops, places it and
 # releases it. The object's pose reaches the firmware as a perception input until it is held.
 name: carry_table
+description: "carrying FSM, table (far, front-front, both hands), robot leading 2.5 m at 0.1 m/s; the partner follows; place, release"
 duration: 70.0
 controller:
   kind: firmware

@@ -7,6 +7,7 @@
 # JVRC-1's 100 N m shoulder torque limit (the arms sink and the robot falls), and 150 N makes
 # the WPG fall back on recovery plans (docs/app.md).
 name: fig6
+description: "firmware: standing with a 5 kg box while the partner pulls it forward up to 100 N; the CoM leans back (Fig. 6, eq. 7)"
 duration: 16.0
 controller:
   kind: firmware

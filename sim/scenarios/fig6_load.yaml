@@ -7,6 +7,7 @@
 # JVRC-1's 100 N m shoulder torque limit (the arms sink and the robot falls), and 150 N makes
 # the WPG fall back on recovery plans (docs/app.md).
 name: fig6_load
+description: "firmware: as fig6 with a load pressing the box down: the CoM leans back less (Fig. 6, eq. 7)"
 duration: 16.0
 controller:
   kind: firmware

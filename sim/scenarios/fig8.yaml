@@ -3,6 +3,7 @@
 # Shows: the CoM measured in the plant against the WPG reference (RMS), the measured ZMP against
 # the support polygon, footsteps, zero allocations, no overrun.
 name: fig8
+description: "firmware: leader walk at 0.1 m/s with no external force, then a stop; CoM against the WPG reference (Fig. 8)"
 duration: 14.0
 controller:
   kind: firmware

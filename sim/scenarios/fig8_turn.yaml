@@ -1,5 +1,6 @@
 # Fig. 8 with a turn: leader at 0.1 m/s turning at 0.1 rad/s (about 0.8 rad over the walk), then a stop.
 name: fig8_turn
+description: "firmware: leader walk at 0.1 m/s turning at 0.1 rad/s, then a stop (Fig. 8 with a turn)"
 duration: 12.0
 controller:
   kind: firmware

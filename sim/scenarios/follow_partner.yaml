@@ -11,6 +11,7 @@
 # - follower B = 100 N s/m: 10 N of pull at 0.1 m/s, and a (B + d) / k = 0.56 s time constant for
 #   the stop when the partner stops.
 name: follow_partner
+description: "firmware: the partner leads a 5 kg box 0.1 m/s for 3 m with a 2 s pause; the robot follows by its wrist F/T"
 duration: 38.0
 controller:
   kind: firmware

@@ -4,6 +4,7 @@
 # stiffer than m g / h ~ 650 N/m pushes the ZMP off the stance foot as the gait sways the box
 # (docs/wpg.md "Follower in closed loop"); at 1000 N/m the robot fell sideways at about 7 s.
 name: lead_partner
+description: "firmware: the robot leads a 5 kg box 0.1 m/s for 3 m; the partner follows with a compliant arm"
 duration: 34.0
 controller:
   kind: firmware

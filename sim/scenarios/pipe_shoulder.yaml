@@ -3,6 +3,7 @@
 # (1.2 m behind the centre) like a hinge (no angular stiffness). Held by contact and friction; the
 # right hand does not steady it (see docs/sim.md). Statics: shoulder 0.78 m g, partner 0.22 m g.
 name: pipe_shoulder
+description: "posture hold: an 8 kg beam resting on the right shoulder, the partner holds its rear end (body grasp statics)"
 duration: 10.0
 object:
   kind: pipe

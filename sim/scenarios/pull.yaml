@@ -4,6 +4,7 @@
 # c_z f_x / (m g) = 0.8 * 150 / 612 = 0.2 m, beyond the feet of a rigid posture (it falls: exit 1).
 # Set force: [150.0, 0.0, 0.0] once the real controller drives the robot.
 name: pull
+description: "posture hold: the partner pulls the held box with 30 N and loads it 30 N down (Fig. 6 set-up a rigid posture survives)"
 duration: 10.0
 robot:
   posture:

@@ -3,6 +3,7 @@
 # (150 N for 0.1 s, forward) at 6 s. Shows: no fall, no step, CoM drift, the measured ZMP inside
 # the support polygon, zero allocations after initialisation.
 name: stand_push
+description: "firmware: stands 10 s, a 150 N push at the pelvis for 0.1 s at 6 s; no fall, no step"
 duration: 10.0
 controller:
   kind: firmware

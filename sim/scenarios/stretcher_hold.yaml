@@ -2,6 +2,7 @@
 # the +x end (hold). The firmware's Fig. 12 case replaces "hold" by a leader with
 # speed: 0.1, pauses: [[13, 15]] once the walking controller drives the robot.
 name: stretcher_hold
+description: "posture hold: a stretcher held at its rear end by both hands, the partner holds the front (hold)"
 duration: 10.0
 robot:
   posture:

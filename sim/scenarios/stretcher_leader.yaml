@@ -4,6 +4,7 @@
 # partner's spring stretches, the force it logs rises, and the tip-over guard stops the run with
 # status "dragged" (cocarry-sil exit 4) before the robot is pulled over.
 name: stretcher_leader
+description: "posture hold: the partner leads the stretcher (Fig. 12 profile); the robot cannot follow and the tip-over guard stops the run"
 duration: 20.0
 robot:
   posture:

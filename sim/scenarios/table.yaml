@@ -3,6 +3,7 @@
 # holds the other side 0.1 m in from the edge, with no angular stiffness. The robot's share is then
 # m g (x_h - x_c) / (x_h - x_r) plus the lever of the horizontal forces (test_sim_statics).
 name: table
+description: "posture hold: a 10 kg table held on one short side by both hands, the partner across it (statics)"
 duration: 10.0
 robot:
   posture:

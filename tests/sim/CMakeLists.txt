@@ -30,5 +30,20 @@ endif()
 # The carrying FSM in the loop: one scenario per case that passes end to end (docs/sim.md).
 if(TARGET cocarry_app)
   cocarry_add_test(test_sim_carry SOURCES carry_test.cpp DEPS cocarry_sim_runner cocarry_alloc_guard
-                   LABELS host slow TIMEOUT 900)
+                   LABELS host slow TIMEOUT 900 ARGS --gtest_filter=SimCarry.*)
+  # The perturbed variants of each passing case (heavier object, another pause, a faster pace):
+  # minutes of simulation, label long (ctest --preset host-long).
+  if(TARGET test_sim_carry)
+    add_test(NAME test_sim_carry_variants COMMAND test_sim_carry --gtest_color=no --gtest_filter=Perturbed/SimCarryVariant.*)
+    set_tests_properties(test_sim_carry_variants PROPERTIES TIMEOUT 1800 LABELS "host;long;${COCARRY_TARGET}")
+  endif()
+endif()
+# The animation of a 4 s carrying run (frames.csv, skeleton.json, plot_run.py -> animation.gif read
+# back with Pillow): no compiled target of its own.
+if(TARGET cocarry-sil AND TARGET cocarry_app)
+  add_test(NAME test_sim_animation
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/animation_test.py $<TARGET_FILE:cocarry-sil>
+            ${PROJECT_SOURCE_DIR}/sim/scenarios/carry_stretcher.yaml ${PROJECT_SOURCE_DIR}/sim/plots/plot_run.py
+            ${CMAKE_CURRENT_BINARY_DIR}/animation)
+  set_tests_properties(test_sim_animation PROPERTIES LABELS "host;slow;${COCARRY_TARGET}" TIMEOUT 300)
 endif()

@@ -111,3 +111,41 @@ TEST(SimCarry, StretcherFollowerWalksGraspsLiftsFollowsPlacesReleases) {
   const double half_weight = 0.5 * sc.object.mass * 9.81;
   EXPECT_NEAR(s.carry.force_mean, half_weight, half_weight / 3.0);
 }
+
+// Perturbed variants (sim/scenarios/*_heavy, *_pause, *_fast: overlays of the passing cases) must
+// pass the same checks as their base: a heavier object, another pause, a faster pace. Minutes of
+// simulation: CTest entry test_sim_carry_variants, label long.
+namespace {
+
+struct Variant {
+  const char* file;
+  double min_lift;         ///< [m] half the case's lift height, as for the base case
+  bool partner_half_share;  ///< the partner carries half of the weight (the stretcher's symmetric ends)
+};
+
+class SimCarryVariant : public testing::TestWithParam<Variant> {};
+
+}  // namespace
+
+TEST_P(SimCarryVariant, PassesLikeItsBase) {
+  const Variant& v = GetParam();
+  Scenario sc;
+  const RunSummary s = run_file(v.file, &sc);
+  EXPECT_FALSE(sc.base.empty()) << v.file << " is meant as an overlay of a shipped case";
+  expect_complete_carry(s, sc, 2.0, v.min_lift);
+  if (v.partner_half_share) {
+    const double half_weight = 0.5 * sc.object.mass * 9.81;
+    EXPECT_NEAR(s.carry.force_mean, half_weight, half_weight / 3.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Perturbed, SimCarryVariant,
+                         testing::Values(Variant{"carry_stretcher_heavy.yaml", 0.025, true},
+                                         Variant{"carry_stretcher_pause.yaml", 0.025, true},
+                                         Variant{"carry_stretcher_fast.yaml", 0.025, true},
+                                         Variant{"carry_table_heavy.yaml", 0.05, false},
+                                         Variant{"carry_table_fast.yaml", 0.05, false}),
+                         [](const testing::TestParamInfo<Variant>& i) {
+                           std::string n = i.param.file;
+                           return n.substr(0, n.find('.'));
+                         });

@@ -4,9 +4,12 @@
 #include <filesystem>
 
 #include <cmath>
+#include <cstdio>
+#include <unistd.h>
 
 #include "sim/runner/runner.hpp"
 #include "sim/runner/scenario.hpp"
+#include "sim/runner/scenario_list.hpp"
 
 using namespace cocarry::sim;
 
@@ -21,6 +24,85 @@ TEST(SimScenario, ShippedScenariosParse) {
     ++n;
   }
   EXPECT_GE(n, 4);
+}
+
+// cocarry-sil list: every shipped scenario carries its one-line description (a scenario without
+// one is an error here, not a blank line in the catalogue).
+TEST(SimScenario, EveryShippedScenarioDescribesItself) {
+  std::vector<ScenarioEntry> entries;
+  std::vector<std::string> errors;
+  EXPECT_TRUE(list_scenarios(COCARRY_SIM_SCENARIO_DIR, entries, errors));
+  for (const auto& e : errors) ADD_FAILURE() << e;
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(COCARRY_SIM_SCENARIO_DIR))
+    files += e.path().extension() == ".yaml";
+  EXPECT_EQ(entries.size(), files);
+  const std::string text = format_scenario_list(entries);
+  std::size_t lines = 0;
+  for (char c : text) lines += c == '\n';
+  EXPECT_EQ(lines, files);
+  for (const auto& e : entries) {
+    EXPECT_FALSE(e.description.empty()) << e.file;
+    EXPECT_NE(text.find(e.stem), std::string::npos) << e.stem;
+  }
+}
+
+namespace {
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() : path(std::filesystem::temp_directory_path() / ("cocarry_overlay_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string p = (path / name).string();
+    std::FILE* f = std::fopen(p.c_str(), "w");
+    if (f) {
+      std::fputs(text.c_str(), f);
+      std::fclose(f);
+    }
+    return p;
+  }
+};
+}  // namespace
+
+// base: FILE: the overlay's mappings merge key by key into the base's, its other values (numbers,
+// lists) replace the base's whole; the base's name and description are not inherited.
+TEST(SimScenario, OverlayMergesMappingsAndReplacesValuesAndLists) {
+  TempDir d;
+  d.write("base.yaml",
+          "name: base\ndescription: the base\nduration: 20\nobject:\n  kind: stretcher\n  mass: 8\n"
+          "  grasp: {type: hands}\nhuman:\n  behaviour: leader\n  speed: 0.1\n  pauses: [[8, 10], [26, 1000]]\n");
+  const std::string over = d.write("heavy.yaml", "description: heavier\nbase: base.yaml\nobject: {mass: 12}\n"
+                                                 "human: {pauses: [[4, 7]]}\n");
+  Scenario s;
+  std::string err;
+  ASSERT_TRUE(load_scenario(over, s, err)) << err;
+  EXPECT_EQ(s.object.mass, 12.0);
+  EXPECT_EQ(s.object.kind, ObjectKind::kStretcher);  // kept from the base
+  EXPECT_EQ(s.grasp, GraspType::kHands);
+  EXPECT_EQ(s.duration, 20.0);
+  EXPECT_EQ(s.human.speed, 0.1);
+  ASSERT_EQ(s.human.pauses.size(), 1u);  // the list replaced, not appended to
+  EXPECT_EQ(s.human.pauses[0].t0, 4.0);
+  EXPECT_EQ(s.human.pauses[0].t1, 7.0);
+  EXPECT_EQ(s.description, "heavier");
+  EXPECT_EQ(s.name, "heavy.yaml");  // the file's, not the base's
+  EXPECT_EQ(s.base, (d.path / "base.yaml").string());
+  // An overlay of an overlay: the chain applies in order.
+  const std::string fast = d.write("fast.yaml", "description: faster\nbase: heavy.yaml\nhuman: {speed: 0.12}\n");
+  ASSERT_TRUE(load_scenario(fast, s, err)) << err;
+  EXPECT_EQ(s.object.mass, 12.0);
+  EXPECT_EQ(s.human.speed, 0.12);
+  EXPECT_EQ(s.human.pauses.size(), 1u);
+  // The overlay's own errors name its file and line; a base's, the base's.
+  const std::string bad = d.write("bad.yaml", "description: x\nbase: base.yaml\nobject: {mass: -1}\n");
+  EXPECT_FALSE(load_scenario(bad, s, err));
+  EXPECT_EQ(err, bad + ":3: key 'object.mass': must be in (0, 1000], got -1");
+  d.write("broken.yaml", "duration: 5\nrobot:\n  postur: {}\n");
+  const std::string on_broken = d.write("on_broken.yaml", "base: broken.yaml\n");
+  EXPECT_FALSE(load_scenario(on_broken, s, err));
+  EXPECT_EQ(err, on_broken + ":1: key 'base': " + (d.path / "broken.yaml").string() + ":3: unknown key 'robot.postur'");
 }
 
 TEST(SimScenario, ReadsValues) {

@@ -1,0 +1,4 @@
+description: [a, list]
+duration: 2.0
+controller:
+  kind: posture_hold

@@ -1,0 +1,4 @@
+description: "two\nlines"
+duration: 2.0
+controller:
+  kind: posture_hold

@@ -1,0 +1,2 @@
+description: a line
+duration: -1

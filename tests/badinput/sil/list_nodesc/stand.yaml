@@ -1,0 +1,3 @@
+duration: 2.0
+controller:
+  kind: posture_hold

@@ -1,0 +1,2 @@
+description: an overlay of a broken base
+base: ../negative_mass.yaml

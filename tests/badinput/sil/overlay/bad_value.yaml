@@ -1,0 +1,3 @@
+description: an overlay with a bad value
+base: ../ok.yaml
+duration: -5

@@ -1,0 +1,2 @@
+description: base missing
+base: no_such_base.yaml

@@ -1,0 +1,2 @@
+description: overlay of itself
+base: cycle.yaml
