@@ -128,7 +128,7 @@ def animate(run_dir, out_path, dpi=60):
     if has_partner:  # room for the schematic partner behind the hand
         lo[:2], hi[:2] = np.minimum(lo[:2], allp[:, :2].min(axis=0) - 0.8), np.maximum(hi[:2], allp[:, :2].max(axis=0) + 0.8)
 
-    fig, (ax_s, ax_t) = plt.subplots(1, 2, figsize=(11, 4.4), gridspec_kw={"width_ratios": [1.2, 1]})
+    fig, (ax_s, ax_t) = plt.subplots(1, 2, figsize=(11, 3.4), gridspec_kw={"width_ratios": [1.2, 1]})
     name_h = "xy"[ax_h]
     ax_s.set_xlim(lo[ax_h], hi[ax_h])
     ax_s.set_ylim(0.0, max(hi[2], 1.8))
@@ -218,8 +218,12 @@ def animate(run_dir, out_path, dpi=60):
         canvas.blit(fig.bbox)
         w, h = canvas.get_width_height()
         rgb = Image.frombuffer("RGBA", (w, h), bytes(canvas.buffer_rgba()), "raw", "RGBA", 0, 1).convert("RGB")
-        # A few flat colours: one byte per pixel in memory (600 frames ~ 100 MB), a small file.
-        images.append(rgb.quantize(colors=32, method=Image.Quantize.MEDIANCUT))
+        # A few flat colours, one byte per pixel in memory (600 frames ~ 100 MB): the first frame's
+        # 32-colour palette serves every frame (the same artists and colours throughout; a
+        # palette per frame cost 14 ms a frame, the mapping 0.4 ms).
+        if not images:
+            palette = rgb.quantize(colors=32, method=Image.Quantize.MEDIANCUT)
+        images.append(rgb.quantize(palette=palette, dither=Image.Dither.NONE))
     plt.close(fig)
     os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
     images[0].save(out_path, save_all=True, append_images=images[1:], duration=int(round(1000 * period)), loop=0)
@@ -231,7 +235,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir", help="folder written by cocarry-sil run ... --out DIR")
     ap.add_argument("--out", help="the GIF to write (default: RUN_DIR/plots/animation.gif)")
-    ap.add_argument("--dpi", type=int, default=60, help="resolution (default 60: 660 x 264 pixels)")
+    ap.add_argument("--dpi", type=int, default=60, help="resolution (default 60: 660 x 204 pixels)")
     a = ap.parse_args()
     if a.dpi < 10 or a.dpi > 300:
         sys.exit("animate_run.py: --dpi must be in [10, 300]")
