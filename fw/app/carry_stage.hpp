@@ -29,6 +29,7 @@
 
 #include "fw/app/mode.hpp"
 #include "fw/core/spatial/rotation.hpp"
+#include "fw/core/spatial/yaw.hpp"
 #include "fw/core/status.hpp"
 #include "fw/estim/robot_state_estimator.hpp"
 #include "fw/fsm/fsm.hpp"
@@ -203,8 +204,7 @@ class CarryStage {
       // task) leaned forward; the waist takes that lean up so the chest, the arms and the held
       // hands stay where the lift left them.
       model::update_frame_placement(m, d, torso_frame_);
-      const Eigen::Matrix3d torso_target =
-          Eigen::AngleAxisd(in_.stance.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * torso_q0_;
+      const Eigen::Matrix3d torso_target = core::rotation_z(in_.stance.yaw) * torso_q0_;
       posture_(arm_[kWaistPitch]) = static_cast<S>(
           carried_waist_pitch(d.oRf[torso_frame_].template cast<double>(), torso_target,
                               static_cast<double>(q_model(7 + arm_[kWaistPitch])), waist_pitch_lower_, waist_pitch_upper_));
@@ -335,7 +335,7 @@ class CarryStage {
     s.x = 0.5 * (static_cast<double>(ref.left_foot.x) + static_cast<double>(ref.right_foot.x));
     s.y = 0.5 * (static_cast<double>(ref.left_foot.y) + static_cast<double>(ref.right_foot.y));
     const double a = static_cast<double>(ref.left_foot.yaw), b = static_cast<double>(ref.right_foot.yaw);
-    s.yaw = fsm::wrap_angle(a + 0.5 * fsm::wrap_angle(b - a));
+    s.yaw = core::wrap_angle(core::mean_yaw(a, b));
     return s;
   }
 

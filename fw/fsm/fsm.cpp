@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "fw/core/spatial/yaw.hpp"
 #include "fw/fsm/measurements.hpp"
 
 namespace cocarry::fsm {
@@ -212,9 +213,9 @@ void Fsm::publish(const FsmInputs& in) noexcept {
   if (state_ == State::kWalkToObject && targets_.stance_valid) {
     // Approach: proportional to the stance error in the robot's heading frame, saturated.
     const double dx = targets_.stance.x - in.stance.x, dy = targets_.stance.y - in.stance.y;
-    const double c = std::cos(in.stance.yaw), s = std::sin(in.stance.yaw);
-    double vx = settings_.approach_gain * (c * dx + s * dy);
-    double vy = settings_.approach_gain * (-s * dx + c * dy);
+    const Eigen::Vector2d local = core::rotation_2d(in.stance.yaw).transpose() * Eigen::Vector2d(dx, dy);
+    double vx = settings_.approach_gain * local.x();
+    double vy = settings_.approach_gain * local.y();
     const double speed = std::hypot(vx, vy);
     if (speed > settings_.approach_max_speed) {
       vx *= settings_.approach_max_speed / speed;

@@ -4,18 +4,6 @@
 
 namespace cocarry::fsm {
 
-double yaw_of(const Eigen::Quaterniond& q) noexcept {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
-}
-
-double wrap_angle(double a) noexcept {
-  if (!std::isfinite(a)) return a;
-  double r = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
-  if (r <= -kPi) r += 2.0 * kPi;
-  return r;
-}
-
 Eigen::Vector3d scaled_point(const ScaledPoint& p, const Eigen::Vector3d& h) noexcept {
   return Eigen::Vector3d(p.scale[0] * h.x() + p.offset[0], p.scale[1] * h.y() + p.offset[1],
                          p.scale[2] * h.z() + p.offset[2]);
@@ -24,10 +12,10 @@ Eigen::Vector3d scaled_point(const ScaledPoint& p, const Eigen::Vector3d& h) noe
 Stance stance_target(const StanceSpec& spec, const Eigen::Vector3d& h, const ObjectPose& object) noexcept {
   const double yaw = yaw_of(object.orientation);
   const Eigen::Vector3d p = scaled_point(spec.position, h);
-  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector2d xy = object.position.head<2>() + core::rotation_2d(yaw) * p.head<2>();
   Stance out;
-  out.x = object.position.x() + c * p.x() - s * p.y();
-  out.y = object.position.y() + s * p.x() + c * p.y();
+  out.x = xy.x();
+  out.y = xy.y();
   out.yaw = wrap_angle(yaw + spec.yaw);
   return out;
 }

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "fw/core/spatial/yaw.hpp"
 #include "fw/fsm/carry_cases.hpp"
 
 namespace cocarry::fsm {
@@ -37,10 +38,10 @@ enum class GraspPose : std::uint8_t {
   kPregrasp = 1,  ///< the waypoint (eq. 46), also the release target
 };
 
-/// Yaw of the object's x axis projected on the ground [rad].
-double yaw_of(const Eigen::Quaterniond& q) noexcept;
-/// Angle wrapped to (-pi, pi].
-double wrap_angle(double a) noexcept;
+// Yaw of a rotation (the object's x axis projected on the ground) and angle wrapping to
+// (-pi, pi]: the firmware's one definition (fw/core/spatial/yaw.hpp).
+using core::wrap_angle;
+using core::yaw_of;
 
 /// p = scale (.) h + offset (carry_cases.hpp), object frame.
 Eigen::Vector3d scaled_point(const ScaledPoint& p, const Eigen::Vector3d& half_extents) noexcept;

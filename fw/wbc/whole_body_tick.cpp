@@ -7,20 +7,11 @@
 #include <Eigen/Geometry>
 
 #include "fw/core/spatial/rotation.hpp"
+#include "fw/core/spatial/yaw.hpp"
 
 namespace cocarry::wbc {
 
 namespace {
-
-/// Mean of two yaws, the shorter way round.
-template <typename S>
-S mean_yaw(S a, S b) {
-  const S pi = S(3.14159265358979323846);
-  S d = b - a;
-  while (d > pi) d -= S(2) * pi;
-  while (d < -pi) d += S(2) * pi;
-  return a + S(0.5) * d;
-}
 
 constexpr bool is_walking_family(WbcState s) {
   return s == WbcState::kDoubleSupport || s == WbcState::kLeftSingleSupport || s == WbcState::kRightSingleSupport;
@@ -74,7 +65,7 @@ Status WholeBodyTick<S>::configure(const ModelT& model, const TickSettings<S>& s
   settings_ = settings;
   model::forward_kinematics(model, data_, q0);
   model::update_frame_placements(model, data_);
-  const S yaw0 = mean_yaw(core::yaw_of<S>(data_.oRf[settings.wbc.foot_frame[0]]),
+  const S yaw0 = core::mean_yaw(core::yaw_of<S>(data_.oRf[settings.wbc.foot_frame[0]]),
                           core::yaw_of<S>(data_.oRf[settings.wbc.foot_frame[1]]));
   torso_in_feet_ = core::rotation_z<S>(-yaw0) * data_.oRf[settings.wbc.torso_frame];
   wref_ = typename Controller::References{};
@@ -95,7 +86,7 @@ void WholeBodyTick<S>::build_references(const wpg::WpgReference<S>& ref, const e
   wref_.com_acc = st.com_acc_ref;
   // Torso: q0's orientation relative to the feet, turned with the feet's mean yaw, then the
   // stabilizer's roll/pitch correction (in the feet's yaw frame).
-  const S yaw = mean_yaw(ref.left_foot.yaw, ref.right_foot.yaw);
+  const S yaw = core::mean_yaw(ref.left_foot.yaw, ref.right_foot.yaw);
   Mat3 torso = core::rotation_z<S>(yaw) * torso_in_feet_;
   if (st.torso_correction.x() != S(0) || st.torso_correction.y() != S(0)) {
     const Mat3 Ry = core::rotation_z<S>(yaw);

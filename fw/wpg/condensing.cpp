@@ -75,7 +75,7 @@ SparseRow<S> Condensing<S>::zmp_relative_row(int k, int axis, const AxisState<S>
   r.constant -= axis == 0 ? sc.foot0_pose.x : sc.foot0_pose.y;
   S yaw_prev = sc.foot0_pose.yaw;
   for (int j = 1; j <= f.footstep; ++j) {
-    const Eigen::Matrix<S, 2, 2> R = rot2(yaw_prev);
+    const Eigen::Matrix<S, 2, 2> R = core::rotation_2d(yaw_prev);
     r.push(VarLayout::step(j, 0), -R(axis, 0));
     r.push(VarLayout::step(j, 1), -R(axis, 1));
     yaw_prev = sc.step[j].yaw;

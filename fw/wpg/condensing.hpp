@@ -92,7 +92,7 @@ void dense_condensed(const Condensing<S>& cd, const VarLayout& lay, const AxisSt
   for (int k = 0; k < kHorizon; ++k) {
     const SparseRow<S> ex = cd.zmp_relative_row(k, 0, x0, sc, pred, lay.wrench);
     const SparseRow<S> ey = cd.zmp_relative_row(k, 1, x0, sc, pred, lay.wrench);
-    const Eigen::Matrix<S, 2, 2> R = rot2(sc.sample[k].yaw);
+    const Eigen::Matrix<S, 2, 2> R = core::rotation_2d(sc.sample[k].yaw);
     for (int a = 0; a < 2; ++a) {
       const int row = 2 * k + a;
       for (int i = 0; i < ex.nnz; ++i) Sz(row, ex.idx[i]) += R(0, a) * ex.val[i];

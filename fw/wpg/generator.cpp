@@ -19,8 +19,8 @@ bool finite3(const Vec3<S>& v) {
 
 template <typename S>
 FootPose<S> compose(const FootPose<S>& parent, S lx, S ly, S yaw) {
-  const S c = std::cos(parent.yaw), s = std::sin(parent.yaw);
-  return {parent.x + c * lx - s * ly, parent.y + s * lx + c * ly, yaw};
+  const Vec2<S> p = Vec2<S>(parent.x, parent.y) + core::rotation_2d(parent.yaw) * Vec2<S>(lx, ly);
+  return {p.x(), p.y(), yaw};
 }
 
 }  // namespace
@@ -306,10 +306,10 @@ void Wpg<S, kMaxN>::apply_command_at_double_support(std::int64_t now_us, const A
     const Foot swing = swing_foot_of_step(timing_, s);
     const FootPose<S>& stance = swing == Foot::kLeft ? right_ : left_;
     const S side = swing == Foot::kLeft ? S(1) : S(-1);
-    const S c = std::cos(stance.yaw), sn = std::sin(stance.yaw);
-    const S ly = side * st_.foot_separation;
+    const Vec2<S> beside =
+        Vec2<S>(stance.x, stance.y) + core::rotation_2d(stance.yaw) * Vec2<S>(S(0), side * st_.foot_separation);
     fixed_.step = s;
-    fixed_.pose = FootPose<S>{stance.x - sn * ly, stance.y + c * ly, stance.yaw};
+    fixed_.pose = FootPose<S>{beside.x(), beside.y(), stance.yaw};
     timing_.last_step = s;
     lead_ref_ = Vec2<S>((stance.x + fixed_.pose.x) / S(2), (stance.y + fixed_.pose.y) / S(2));
   }
@@ -407,12 +407,9 @@ WpgStatus Wpg<S, kMaxN>::plan(const WpgInput<S>& in) {
   Vec2<S> velocity = in.velocity_ref;
   S heading = in.heading_ref;
   if (commanded_) {
-    if (walking) heading_ = wrap_angle(heading_ + target_.yaw_rate * dt);
+    if (walking) heading_ = core::wrap_angle(heading_ + target_.yaw_rate * dt);
     heading = heading_;
-    const S c = std::cos(heading_), sn = std::sin(heading_);
-    velocity = walking ? Vec2<S>(c * target_.velocity.x() - sn * target_.velocity.y(),
-                                 sn * target_.velocity.x() + c * target_.velocity.y())
-                       : Vec2<S>::Zero();
+    velocity = walking ? Vec2<S>(core::rotation_2d(heading_) * target_.velocity) : Vec2<S>::Zero();
   }
   // Leader reference: integrate the reference velocity (eq. 20's c_ref).
   lead_ref_ += velocity * seconds<S>(in.now_us - lead_ref_t_us_);
@@ -550,7 +547,7 @@ WpgStatus Wpg<S, kMaxN>::sample(std::int64_t t_us, WpgReference<S>& out) {
     const S t_swf = seconds<S>(p.timing.single_us);
     const S tau = seconds<S>(t_us - ph.start_us);
     const FootPose<S>& goal = target->step.pose;
-    const S goal_yaw = lift.yaw + wrap_angle(goal.yaw - lift.yaw);
+    const S goal_yaw = lift.yaw + core::wrap_angle(goal.yaw - lift.yaw);
     if (swing_step_ != ph.step) {
       swing_step_ = ph.step;
       swing_x_ = SwingCubic<S>::from_rest(lift.x, goal.x, t_swf);

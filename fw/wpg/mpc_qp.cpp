@@ -73,7 +73,7 @@ bool assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
     accumulate(ex, wz, matrices, qp);
     accumulate(ey, wz, matrices, qp);
     // eq. 14 in the local frame of the support foot.
-    const Eigen::Matrix<S, 2, 2> R = rot2(sc.sample[k].yaw);
+    const Eigen::Matrix<S, 2, 2> R = core::rotation_2d(sc.sample[k].yaw);
     const SampleFrame<S>& fr = sc.sample[k];
     for (int a = 0; a < 2; ++a) {
       const int row = 2 * k + a;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "fw/core/spatial/yaw.hpp"
 #include "fw/wpg/config.hpp"
 #include "fw/wpg/settings.hpp"
 #include "fw/wpg/step_plan.hpp"
@@ -61,23 +62,6 @@ struct Schedule {
   int used_steps{0};
 };
 
-template <typename S>
-S wrap_angle(S a) {
-  const S pi = S(3.14159265358979323846);
-  while (a > pi) a -= S(2) * pi;
-  while (a < -pi) a += S(2) * pi;
-  return a;
-}
-
-/// Rotation of a yaw angle (local -> world).
-template <typename S>
-Eigen::Matrix<S, 2, 2> rot2(S yaw) {
-  const S c = std::cos(yaw), s = std::sin(yaw);
-  Eigen::Matrix<S, 2, 2> R;
-  R << c, -s, s, c;
-  return R;
-}
-
 /// Standing frame of two soles on the ground: origin at their midpoint, mean yaw, and the
 /// rectangle that spans both soles in their common x range (inside the hull), margins applied.
 template <typename S>
@@ -85,9 +69,9 @@ SampleFrame<S> standing_frame(const Settings<S>& st, const FootPose<S>& left, co
   SampleFrame<S> f;
   const S hx = st.sole_length / S(2), hy = st.sole_width / S(2);
   f.footstep = -1;
-  f.yaw = left.yaw + wrap_angle(right.yaw - left.yaw) / S(2);
+  f.yaw = core::mean_yaw(left.yaw, right.yaw);
   f.origin = Vec2<S>((left.x + right.x) / S(2), (left.y + right.y) / S(2));
-  const Eigen::Matrix<S, 2, 2> Rs = rot2(f.yaw);
+  const Eigen::Matrix<S, 2, 2> Rs = core::rotation_2d(f.yaw);
   const Vec2<S> pl = Rs.transpose() * (Vec2<S>(left.x, left.y) - f.origin);
   const Vec2<S> pr = Rs.transpose() * (Vec2<S>(right.x, right.y) - f.origin);
   f.lo = Vec2<S>(std::max(pl.x(), pr.x()) - hx + st.margin_x, std::min(pl.y(), pr.y()) - hy + st.margin_y);
@@ -126,7 +110,7 @@ Schedule<S> build_schedule(const Settings<S>& st, const GaitTiming& g, std::int6
     f.foot = swing_foot_of_step(g, step);
     f.taken = segment_steps(g) > 0 && step <= g.last_step;
     f.fixed = f.taken && step == fixed.step;
-    const S turn = wrap_angle(heading - yaw_prev);
+    const S turn = core::wrap_angle(heading - yaw_prev);
     f.yaw = yaw_prev + std::max(-st.max_turn_per_step, std::min(st.max_turn_per_step, turn));
     if (f.fixed) {
       f.pose = fixed.pose;

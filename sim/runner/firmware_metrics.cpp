@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fw/core/spatial/yaw.hpp"
 #include "fw/wbc/whole_body_tick.hpp"
 #include "sim/runner/support_polygon.hpp"
 
@@ -11,8 +12,6 @@ namespace {
 
 constexpr double kContactForce = 20.0;  ///< [N] a foot carrying more is in contact
 constexpr double kSettle = 1.0;         ///< [s] after activation before tracking is scored
-
-double yaw_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 struct Sole {
   Eigen::Isometry3d pose;  ///< sole centre, world
@@ -50,7 +49,7 @@ void FirmwareMetrics::align(const Plant& plant, const app::TelemetryRecord& r) {
   if (s.size() != 2) return;
   // Plant: the feet's midpoint and mean yaw; firmware: its planned soles.
   const Eigen::Vector3d mid_p = 0.5 * (s[0].pose.translation() + s[1].pose.translation());
-  const double yaw_p = 0.5 * (yaw_of(s[0].pose.linear()) + yaw_of(s[1].pose.linear()));
+  const double yaw_p = 0.5 * (core::yaw_of<double>(s[0].pose.linear()) + core::yaw_of<double>(s[1].pose.linear()));
   const Eigen::Vector3d mid_f(0.5 * (r.left_foot[0] + r.right_foot[0]), 0.5 * (r.left_foot[1] + r.right_foot[1]), 0.0);
   const double yaw_f = 0.5 * (r.left_foot[2] + r.right_foot[2]);
   fw_to_plant_ = Eigen::Translation3d(Eigen::Vector3d(mid_p.x(), mid_p.y(), 0.0)) *
@@ -79,12 +78,12 @@ void FirmwareMetrics::add(double t, const Plant& plant, const app::TelemetryReco
     t_active_ = t;
     const Eigen::Isometry3d b = plant.robot().body_pose(0);
     base0_ = b.translation();
-    yaw0_ = yaw_of(b.linear());
+    yaw0_ = core::yaw_of<double>(b.linear());
   }
   ++active_;
   const Eigen::Isometry3d b = plant.robot().body_pose(0);
   base_last_ = b.translation();
-  yaw_last_ = yaw_of(b.linear());
+  yaw_last_ = core::yaw_of<double>(b.linear());
   if (rec.plan_status != static_cast<std::uint8_t>(wpg::WpgStatus::kOk)) ++plan_fail_;
   if (rec.tick_status == static_cast<std::uint8_t>(wbc::TickStatus::kSensorFault)) ++sensor_;
   if (rec.tick_status == static_cast<std::uint8_t>(wbc::TickStatus::kControllerFault)) ++ctrl_;

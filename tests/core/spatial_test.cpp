@@ -252,6 +252,65 @@ TEST(Inertia, PhysicalConsistencyChecks) {
   EXPECT_FALSE((Inertia<double>{1.0, V3(kNaN, 0, 0), M3::Identity()}.is_finite()));
 }
 
+TEST(Yaw, WrapAngleMatchesAnFmodOracleAtAnyMagnitude) {
+  // Oracle: fmod (exact, like remainder) shifted into (-pi, pi] by hand. The modulus is the double
+  // nearest 2 pi; 1e300 rad must come back in range at once (a subtract-2pi loop would not end).
+  const auto oracle = [](double a) {
+    double r = std::fmod(a, 2.0 * kPi);
+    if (r > kPi) r -= 2.0 * kPi;
+    if (r <= -kPi) r += 2.0 * kPi;
+    return r;
+  };
+  for (const double a : {0.0, 0.3, kPi, -kPi, 3 * kPi / 2, -3 * kPi / 2, 7.0, -7.0, 1e6 + 0.25, -1e12, 1e300,
+                         -1e300, std::numeric_limits<double>::max(), std::numeric_limits<double>::denorm_min()}) {
+    const double r = wrap_angle(a);
+    EXPECT_GT(r, -kPi) << a;
+    EXPECT_LE(r, kPi) << a;
+    EXPECT_NEAR(r, oracle(a), 1e-12) << a;
+  }
+  EXPECT_EQ(wrap_angle(-kPi), kPi);  // the half-open interval's closed end
+  EXPECT_NEAR(wrap_angle(0.3 + 2e6 * kPi), 0.3, 1e-8);
+  const float f = wrap_angle(1e30f);
+  EXPECT_TRUE(f > -3.1415927f && f <= 3.1415927f) << f;
+  EXPECT_NEAR(wrap_angle(7.0f), 7.0f - 2.0f * 3.14159265f, 1e-6f);
+}
+
+TEST(Yaw, NonFiniteAnglesGiveNaN) {
+  EXPECT_TRUE(std::isnan(wrap_angle(std::numeric_limits<double>::infinity())));
+  EXPECT_TRUE(std::isnan(wrap_angle(-std::numeric_limits<double>::infinity())));
+  EXPECT_TRUE(std::isnan(wrap_angle(kNaN)));
+  EXPECT_TRUE(std::isnan(wrap_angle(std::numeric_limits<float>::infinity())));
+  EXPECT_TRUE(std::isnan(mean_yaw(0.0, std::numeric_limits<double>::infinity())));
+}
+
+TEST(Yaw, MeanYawIsTheDirectionOfTheSummedUnitVectors) {
+  Random rnd(7);
+  for (int i = 0; i < 200; ++i) {
+    const double a = rnd.uniform(-10.0, 10.0), b = a + rnd.uniform(-3.0, 3.0) + 2 * kPi * rnd.uniform(-3, 3);
+    const double m = mean_yaw(a, b);
+    const double oracle = std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b));
+    EXPECT_NEAR(wrap_angle(m - oracle), 0.0, 1e-9) << a << " " << b;
+    EXPECT_LE(std::abs(m - a), kPi / 2 + 1e-12);  // expressed next to a, the short way round
+  }
+  EXPECT_NEAR(mean_yaw(3.0, -3.0), kPi, 1e-14);  // through pi, not through 0
+}
+
+TEST(Yaw, RotationsAndYawOfAgreeWithEigen) {
+  Random rnd(8);
+  for (int i = 0; i < 50; ++i) {
+    const double yaw = rnd.uniform(-kPi, kPi);
+    const Eigen::Matrix2d R2 = rotation_2d(yaw);
+    EXPECT_LT((R2 - Eigen::Rotation2Dd(yaw).toRotationMatrix()).norm(), 1e-15);
+    const M3 Rz = rotation_z(yaw);
+    EXPECT_LT((Rz - Eigen::AngleAxisd(yaw, V3::UnitZ()).toRotationMatrix()).norm(), 1e-15);
+    // yaw of a rotation that also tilts about its own (body) x and y: the heading is unchanged
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, V3::UnitZ()) * Eigen::AngleAxisd(0.2, V3::UnitY()) *
+                                 Eigen::AngleAxisd(-0.3, V3::UnitX());
+    EXPECT_NEAR(yaw_of(q), yaw, 1e-12);
+    EXPECT_NEAR(yaw_of(M3(q.toRotationMatrix())), yaw, 1e-12);
+  }
+}
+
 TEST(Spatial, OperationsDoNotAllocate) {
   Random rnd(6);
   const Transform<double> X = rnd.transform();

@@ -1,6 +1,7 @@
 #pragma once
 // Rotations: skew matrices, quaternions in the project's (x, y, z, w) storage order, and the
-// exponential / logarithm maps of SO(3). Scalar-generic (double, float).
+// exponential / logarithm maps of SO(3). Scalar-generic (double, float). Yaw helpers (rotation_z,
+// yaw_of): yaw.hpp.
 //
 // NaN handling: the plain functions propagate NaN (NaN in, NaN out); the *_checked variants
 // return kInvalidInput for non-finite input or a quaternion too far from unit norm and leave
@@ -9,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "fw/core/spatial/yaw.hpp"
 #include "fw/core/status.hpp"
 
 namespace cocarry::core {
@@ -23,21 +25,6 @@ template <typename S>
 using Matrix3 = Eigen::Matrix<S, 3, 3>;
 template <typename S>
 using Matrix6 = Eigen::Matrix<S, 6, 6>;
-
-/// Rotation about the world z axis by yaw [rad].
-template <typename S>
-Matrix3<S> rotation_z(S yaw) {
-  const S c = std::cos(yaw), s = std::sin(yaw);
-  Matrix3<S> R;
-  R << c, -s, S(0), s, c, S(0), S(0), S(0), S(1);
-  return R;
-}
-
-/// Yaw [rad] of a rotation matrix (its x axis projected on the ground plane).
-template <typename S>
-S yaw_of(const Matrix3<S>& R) {
-  return std::atan2(R(1, 0), R(0, 0));
-}
 
 /// [a]x such that [a]x b = a x b.
 template <typename S>
