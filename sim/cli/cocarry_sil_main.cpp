@@ -8,8 +8,8 @@
 #include <iostream>
 #include <string>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/runner.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 #include "toolchain/common/host_io.hpp"
 
 namespace {

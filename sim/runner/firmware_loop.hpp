@@ -24,7 +24,7 @@ struct ThreadCpuClock {
 };
 
 /// Counts heap allocations of the whole process (an interposer the host tool links, e.g.
-/// fw/core/testing/alloc_guard); nullptr: not counted (reported as -1).
+/// toolchain/alloc_guard/alloc_guard); nullptr: not counted (reported as -1).
 using AllocationProbe = std::uint64_t (*)();
 void set_allocation_probe(AllocationProbe probe);
 

@@ -9,7 +9,7 @@
 
 #include "boards/hrp4/hrp4_iob.hpp"
 #include "fake_iob.hpp"
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace cocarry::hrp4 {
 namespace {

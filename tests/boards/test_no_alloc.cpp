@@ -6,7 +6,7 @@
 #include "boards/sil/lockstep_link.hpp"
 #include "boards/sil/plant_port.hpp"
 #include "boards/sil/sil_board.hpp"
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace cocarry::sil {
 namespace {

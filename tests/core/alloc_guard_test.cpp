@@ -1,5 +1,5 @@
 // The no-allocation guard must catch every kind of heap use later tests rely on it to catch.
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>

@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

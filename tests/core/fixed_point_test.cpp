@@ -11,7 +11,7 @@
 #include <random>
 
 #include "fw/core/fixed_matrix.hpp"
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

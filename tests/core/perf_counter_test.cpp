@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

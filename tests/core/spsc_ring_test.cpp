@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

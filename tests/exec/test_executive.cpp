@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "tests/exec/fake_app.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

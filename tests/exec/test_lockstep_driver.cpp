@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "fw/exec/simulated_clock.hpp"
 #include "tests/exec/fake_app.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

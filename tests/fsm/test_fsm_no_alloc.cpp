@@ -2,9 +2,9 @@
 // whole nominal run, a fault, a reset and role changes, for every case.
 #include <gtest/gtest.h>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "fw/fsm/fsm.hpp"
 #include "tests/fsm/fsm_plant.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

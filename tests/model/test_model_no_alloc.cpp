@@ -5,9 +5,9 @@
 
 #include <random>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "fw/model/robot.hpp"
 #include "tests/model/random_state.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace cocarry::model {
 namespace {

@@ -11,9 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/runner.hpp"
 #include "tests/sim/firmware_run_checks.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 using namespace cocarry::sim;
 

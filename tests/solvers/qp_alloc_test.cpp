@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "solvers/qp/dense_qp.hpp"
 #include "tests/solvers/qp_fixture.hpp"
 #include "tests/solvers/qp_generator.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace {
 

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <limits>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "tests/wbc/wbc_fixture.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 using namespace cocarry;
 using namespace cocarry::wbc;

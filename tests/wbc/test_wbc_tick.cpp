@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "tests/wbc/tick_rig.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 using namespace cocarry;
 using namespace cocarry::wbc;

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/runner.hpp"
 #include "sim/runner/sil_replay.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 using namespace cocarry;
 using namespace cocarry::sim;

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "fw/wpg/generator.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace w = cocarry::wpg;
 using V3 = Eigen::Vector3d;

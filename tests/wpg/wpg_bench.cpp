@@ -7,8 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "fw/wpg/generator.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 namespace w = cocarry::wpg;
 

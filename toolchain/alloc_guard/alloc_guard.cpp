@@ -4,7 +4,7 @@
 // symbol resolution over libc/libstdc++. glibc exports its real allocator as __libc_malloc & co,
 // so no dlsym (which itself allocates) is needed. Under AddressSanitizer the sanitizer owns the
 // allocator: we count through its malloc/free hooks instead of replacing anything.
-#include "fw/core/testing/alloc_guard.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 
 #include <Eigen/Core>
 #include <atomic>
