@@ -71,7 +71,37 @@ function(cocarry_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  cocarry_sanitize_member(${name} "${ARG_LABELS}" _member)
+  if(_member)
+    list(APPEND ARG_LABELS sanitize)
+  endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS};${COCARRY_TARGET}")
+endfunction()
+
+# The sanitizer stage of scripts/test (preset host-debug: ASan + UBSan, Eigen's assertions on)
+# builds target cocarry-sanitize-set and runs CTest label "sanitize": the unit tests of the
+# firmware components in COCARRY_SANITIZE_DIRS (tests/<dir>, leaving out tests labelled host,
+# slow, long or timing, which need host-only dependencies or run for long) and the bad-input
+# tests of the small tools (tests/badinput). A clean build of the whole preset would not fit the
+# CI budget; `cmake --build --preset host-debug` (all targets) and `ctest --preset host-debug`
+# still run everything.
+set(COCARRY_SANITIZE_DIRS core solvers estim fsm exec CACHE STRING
+    "tests/<dir> folders whose unit tests form the sanitizer stage's set")
+# cocarry_sanitize_member(<target> <labels> <out>): out = TRUE when the test joins the set (and
+# then the target is added to the set's build).
+function(cocarry_sanitize_member target labels out)
+  set(${out} FALSE PARENT_SCOPE)
+  file(RELATIVE_PATH _rel ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
+  if(NOT COCARRY_IS_HOST OR NOT _rel IN_LIST COCARRY_SANITIZE_DIRS)
+    return()
+  endif()
+  foreach(l host slow long timing)
+    if(l IN_LIST labels)
+      return()
+    endif()
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY COCARRY_SANITIZE_TARGETS ${target})
+  set(${out} TRUE PARENT_SCOPE)
 endfunction()
 
 # cocarry_add_skipped_test(<name> REASON text [LABELS labels...]): a test that cannot be built

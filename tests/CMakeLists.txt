@@ -15,3 +15,11 @@ foreach(dir ${_test_dirs})
   endif()
   add_subdirectory(${dir})
 endforeach()
+
+# The sanitizer stage's build (cmake/CocarryHelpers.cmake: cocarry_sanitize_member).
+get_property(_sanitize_targets GLOBAL PROPERTY COCARRY_SANITIZE_TARGETS)
+if(_sanitize_targets)
+  list(REMOVE_DUPLICATES _sanitize_targets)
+  add_custom_target(cocarry-sanitize-set)
+  add_dependencies(cocarry-sanitize-set ${_sanitize_targets})
+endif()

@@ -21,6 +21,8 @@ if(TARGET cocarry-qp AND COCARRY_BUILD_TESTS)
   add_test(NAME solvers_cocarry_qp_cli_infeasible_test COMMAND cocarry-qp solve ${CMAKE_CURRENT_SOURCE_DIR}/cli_infeasible.qp)
   set_tests_properties(solvers_cocarry_qp_cli_infeasible_test PROPERTIES
     PASS_REGULAR_EXPRESSION "\"status\": \"infeasible\"" LABELS "host;${COCARRY_TARGET}" TIMEOUT 30)
+  # the CLI's own checks run in the sanitizer stage too (cmake/CocarryHelpers.cmake)
+  set_property(TEST solvers_cocarry_qp_cli_test solvers_cocarry_qp_cli_infeasible_test APPEND PROPERTY LABELS sanitize)
 endif()
 
 cocarry_add_benchmark(solvers_qp_benchmark SOURCES qp_benchmark.cpp DEPS cocarry_qp)
