@@ -38,14 +38,11 @@ Eigen::Matrix<S, 2, 2> rotation_2d(S yaw) {
   return R;
 }
 
-/// Rotation about the world z axis by yaw [rad].
+/// Rotation about the world z axis by yaw [rad]: rotation_2d in the ground plane, z kept.
 template <typename S>
 Eigen::Matrix<S, 3, 3> rotation_z(S yaw) {
-  using std::cos;
-  using std::sin;
-  const S c = cos(yaw), s = sin(yaw);
-  Eigen::Matrix<S, 3, 3> R;
-  R << c, -s, S(0), s, c, S(0), S(0), S(0), S(1);
+  Eigen::Matrix<S, 3, 3> R = Eigen::Matrix<S, 3, 3>::Identity();
+  R.template topLeftCorner<2, 2>() = rotation_2d(yaw);
   return R;
 }
 
