@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "fw/core/testing/alloc_guard.hpp"
 #include "sim/runner/runner.hpp"
 #include "sim/runner/scenario_list.hpp"
+#include "toolchain/alloc_guard/alloc_guard.hpp"
 #include "toolchain/common/host_io.hpp"
 
 namespace {
