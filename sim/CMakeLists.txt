@@ -57,6 +57,20 @@ target_compile_options(cocarry-sil PRIVATE -Wall -Wextra)
 # The allocation interposer counts heap use inside the firmware's tasks (summary.json).
 target_link_libraries(cocarry-sil PRIVATE cocarry_sim_runner cocarry_alloc_guard)
 
+# The fault campaign (docs/faults.md): injection on the plant's side of the bus, checks, reports.
+# Its command faults go through fw/comm's validator (no DDS transport): needs fw/comm.
+if(TARGET cocarry_comm)
+  cocarry_host_library(cocarry_sim_faults SOURCES
+    faults/fault_table.cpp
+    faults/injector.cpp
+    faults/campaign.cpp
+    DEPS cocarry_sim_runner cocarry_comm)
+  add_executable(cocarry-faults cli/cocarry_faults_main.cpp)
+  target_compile_options(cocarry-faults PRIVATE -Wall -Wextra)
+  target_link_libraries(cocarry-faults PRIVATE cocarry_sim_faults)
+else()
+  message(STATUS "sim: fw/comm not built: no fault campaign (cocarry-faults)")
+endif()
 
 # cocarry-plant / cocarry-fw (dds/): this SIL in two processes over fw/comm's DDS bus link.
 add_subdirectory(dds)

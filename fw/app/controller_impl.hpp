@@ -275,6 +275,7 @@ Status Controller<Board, S>::publish(const exec::FrameContext& ctx) {
   r.hold = walking_.mode().hold;
   r.read_status = static_cast<std::uint8_t>(read_status_);
   r.input_faults = static_cast<std::uint16_t>(faults_.joints + faults_.ft + faults_.imu);
+  r.bus = frame_.health;
   if (phase_ == Phase::kActive || phase_ == Phase::kSafeStop) {
     const estim::RobotStateEstimate<S>& e = estimator_.output();
     const wbc::TickOutput<S>& o = tick_.output();

@@ -13,7 +13,9 @@ void HumanPartner::reset(const Eigen::Isometry3d& handle) {
 }
 
 double HumanPartner::target_speed(double t) const {
-  if (s_.behaviour != HumanBehaviour::kLeader || t < s_.start) return 0;
+  if (s_.behaviour != HumanBehaviour::kLeader) return 0;
+  if (speed_override_ >= 0) return speed_override_;
+  if (t < s_.start) return 0;
   for (const auto& p : s_.pauses)
     if (t >= p.t0 && t < p.t1) return 0;
   return s_.speed;
@@ -46,7 +48,7 @@ Wrench HumanPartner::update(double t, double dt, const Eigen::Isometry3d& handle
     w.f.x() *= k;
     w.f.y() *= k;
     hand_vel_ = Eigen::Vector3d(-w.f.x(), -w.f.y(), 0.0) / s_.follower_damping;
-    hand_.translation() += hand_vel_ * dt;
+    hand_.translation() += (hand_vel_ + drift_) * dt;
   } else {
     if (s_.behaviour == HumanBehaviour::kLeader) {
       const double target = target_speed(t);
@@ -55,7 +57,7 @@ Wrench HumanPartner::update(double t, double dt, const Eigen::Isometry3d& handle
     } else {
       hand_vel_.setZero();
     }
-    hand_.translation() += hand_vel_ * dt;
+    hand_.translation() += (hand_vel_ + drift_) * dt;
     if (s_.grip)  // 6D spring-damper from the hand to the handle: f = K (x_h - x) + D (v_h - v)
       w.f = s_.k_lin * (hand_.translation() - handle.translation()) + s_.d_lin * (hand_vel_ - v_handle);
   }

@@ -62,6 +62,12 @@ class HumanPartner {
     lift_speed_ = speed;
   }
   double lift() const { return lift_now_; }
+  /// Fault campaign (sim/faults): the hand drifts at `v` [m/s, world] on top of its behaviour
+  /// (a pull or a sideways push through the arm's spring); zero ends it, the hand stays where it went.
+  void set_drift(const Eigen::Vector3d& v) { drift_ = v; }
+  /// Fault campaign: a leader walks at `speed` [m/s] whatever its profile says (0: stops without
+  /// warning; faster than the robot); negative: its profile again.
+  void override_speed(double speed) { speed_override_ = speed; }
 
   const Eigen::Isometry3d& hand() const { return hand_; }
   const Eigen::Vector3d& hand_velocity() const { return hand_vel_; }
@@ -78,6 +84,8 @@ class HumanPartner {
   Eigen::Vector3d hand_vel_ = Eigen::Vector3d::Zero();
   double speed_ = 0;
   double lift_target_ = 0, lift_now_ = 0, lift_speed_ = 0.1;
+  Eigen::Vector3d drift_ = Eigen::Vector3d::Zero();
+  double speed_override_ = -1;
   Wrench last_;
 };
 

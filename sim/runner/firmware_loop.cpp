@@ -14,7 +14,8 @@ AllocationProbe allocation_probe() { return g_probe; }
 core::Nanoseconds ThreadCpuClock::now() const {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return core::Nanoseconds(static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec));
+  return core::Nanoseconds(static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec) +
+                           injected_ns);
 }
 
 exec::ExecSettings lockstep_exec_settings() {
@@ -61,6 +62,7 @@ bool FirmwareLoop::finish_init(const app::AppSettings<double>& tuned, std::vecto
   }
   events_ = std::move(events);
   timed_.app = app_.get();
+  timed_.clock = &clock_;
   return true;
 }
 

@@ -21,6 +21,9 @@ namespace cocarry::sim {
 /// CLOCK_THREAD_CPUTIME_ID: CPU time of the calling thread.
 struct ThreadCpuClock {
   core::Nanoseconds now() const;
+  /// Time added to every reading from now on (the fault campaign's injected task overruns: the
+  /// executive measures a task that took this much longer; monotonic, never a sleep).
+  std::int64_t injected_ns = 0;
 };
 
 /// Counts heap allocations of the whole process (an interposer the host tool links, e.g.
@@ -45,6 +48,8 @@ class FirmwareLoop {
   /// per-tick timing log (the executive's perf counters keep the statistics).
   struct TimedApp {
     App* app = nullptr;
+    ThreadCpuClock* clock = nullptr;
+    std::int64_t inject_ns[exec::kTaskCount] = {};  ///< added to the task's next run (then cleared)
     std::int64_t last_ns[exec::kTaskCount] = {};
     std::uint64_t allocations = 0;  ///< inside the tasks since start (the plant's steps excluded)
     Status run_task(exec::TaskId id, const exec::FrameContext& ctx) {
@@ -53,6 +58,11 @@ class FirmwareLoop {
       const core::Nanoseconds t0 = ThreadCpuClock{}.now();
       const Status s = app->run_task(id, ctx);
       last_ns[exec::index_of(id)] = (ThreadCpuClock{}.now() - t0).count();
+      if (clock != nullptr && inject_ns[exec::index_of(id)] > 0) {
+        clock->injected_ns += inject_ns[exec::index_of(id)];
+        last_ns[exec::index_of(id)] += inject_ns[exec::index_of(id)];
+        inject_ns[exec::index_of(id)] = 0;
+      }
       if (probe) allocations += probe() - a0;
       return s;
     }
@@ -83,6 +93,9 @@ class FirmwareLoop {
   /// Last duration of each task in the last frame [ns] (0 when it did not run).
   std::int64_t last_task_ns(exec::TaskId id) const { return timed_.last_ns[exec::index_of(id)]; }
   std::uint32_t rejected_mode_events() const { return rejected_events_; }
+  /// Fault campaign: the task's next run measures `ns` longer on the executive's clock (an
+  /// injected overrun, lockstep only; the firmware's own computation is unchanged).
+  void inject_task_time(exec::TaskId id, std::int64_t ns) { timed_.inject_ns[exec::index_of(id)] += ns; }
   /// Heap allocations inside the executive's tasks since create(); -1 without a probe.
   long long allocations() const { return allocation_probe() ? static_cast<long long>(timed_.allocations) : -1; }
 

@@ -320,11 +320,22 @@ void Runner::plant_step(void* self) { static_cast<Runner*>(self)->plant_frame();
 void Runner::plant_frame() {
   Plant& p = *plant_;
   // 1. Commands from the bus -> servos, 2. five 1 ms plant steps, 3. sensors -> bus frames.
+  if (hooks_) hooks_->command_frames(link_.to_plant());
   port_.receive_commands(cmds_);
+  if (hooks_) hooks_->commands(cmds_);
   plant_bus_.apply(cmds_, p);
   for (int k = 0; k < kStepsPerTick; ++k) p.step();
   plant_bus_.sense(p, sens_);
+  if (hooks_) hooks_->sensors(sens_);
   port_.send_sensors(sens_);
+  if (hooks_) hooks_->sensor_frames(link_.to_controller());
+}
+
+void Runner::partner_let_go() {
+  if (!partner_gripping_ || partner_done_) return;
+  partner_gripping_ = false;
+  partner_done_ = true;
+  carry_.partner_release_t = plant_->time();
 }
 
 void Runner::try_grasp() {
@@ -880,6 +891,7 @@ RunSummary Runner::run(const RunOptions& options, RunLog* log) {
     }
     if (log && k % sc_.log_every_ticks == 0) log_row(*log);
     if (options.realtime && !realtime_) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds((k + 1) * hal::count_ns(hal::kFramePeriod)));
+    if (options.stop_when && options.stop_when(t)) break;
     if (options.progress && t - last_progress >= options.progress_every - 1e-9) {
       last_progress = t;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -34,8 +34,27 @@ namespace cocarry::sim {
 /// One controller tick: sensor frame in, command frame out (firmware model joint order).
 using Controller = std::function<void(const hal::SensorFrame& in, double t, hal::CommandFrame& out)>;
 
+/// Hooks into the plant's side of the bus (the fault campaign, sim/faults): called inside the
+/// plant's 5 ms frame, so whatever they do reaches the firmware only as bus frames. Plain
+/// virtuals with empty defaults; the runner owns none of them.
+class PlantFrameHooks {
+ public:
+  virtual ~PlantFrameHooks() = default;
+  /// The command frames the firmware sent, before the drivers decode them.
+  virtual void command_frames(sil::FrameQueue&) {}
+  /// The drivers' decoded commands, before they reach the servos.
+  virtual void commands(sil::PlantCommands&) {}
+  /// The plant's sensors, before the devices encode them.
+  virtual void sensors(sil::PlantSensors&) {}
+  /// The devices' frames, before the firmware's board reads them.
+  virtual void sensor_frames(sil::FrameQueue&) {}
+};
+
 struct RunOptions {
   bool realtime = false;          ///< free-running: pace ticks to the wall clock (timing tests)
+  /// Called after every tick with the simulated time; true ends the run there (the fault
+  /// campaign's stop-after). Empty: the scenario's duration.
+  std::function<bool(double t)> stop_when;
   std::ostream* progress = nullptr;  ///< progress lines (sim time, real-time factor); nullptr = quiet
   double progress_every = 1.0;    ///< [s] of simulated time between progress lines
 };
@@ -154,6 +173,14 @@ class Runner {
   /// Plant attachment ids of the hand grasps made, in the order of the scenario's hands.
   const std::vector<int>& grasp_ids() const { return grasp_ids_; }
   double time() const { return plant_->time(); }
+  /// Fault campaign (sim/faults): hooks inside the plant's frame (nullptr: none).
+  void set_plant_hooks(PlantFrameHooks* h) { hooks_ = h; }
+  /// The carrying FSM's state in the last telemetry record (-1: none yet / no FSM).
+  int fsm_state() const { return fsm_state_; }
+  /// The partner lets go of its end now (carrying-FSM runs with a scripted partner).
+  void partner_let_go();
+  bool partner_gripping() const { return partner_gripping_ && !partner_done_; }
+  const RobotDescription& description() const { return desc_; }
   /// Firmware runs: record the firmware's inputs of every tick to `path` (sil_recorder.hpp)
   /// from now on; the file is completed by run(). false with a message when it cannot be created.
   bool record_to(const std::string& path, std::string& error);
@@ -226,6 +253,7 @@ class Runner {
   hal::SensorFrame frame_;
   hal::CommandFrame cmd_;
   PlantBus plant_bus_;  ///< bus commands -> servos, sensors -> bus frames
+  PlantFrameHooks* hooks_ = nullptr;
 };
 
 }  // namespace cocarry::sim

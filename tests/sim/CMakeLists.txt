@@ -32,3 +32,10 @@ if(TARGET cocarry_app)
   cocarry_add_test(test_sim_carry SOURCES carry_test.cpp DEPS cocarry_sim_runner cocarry_alloc_guard
                    LABELS host slow TIMEOUT 900)
 endif()
+# The fault campaign (docs/faults.md): a few rows and a negative control in the default run; the
+# whole matrix (cocarry-faults, about two hours) only under the `long` label (ctest --preset host-long).
+if(TARGET cocarry_sim_faults)
+  cocarry_add_test(test_sim_faults SOURCES faults_test.cpp DEPS cocarry_sim_faults LABELS host slow TIMEOUT 300)
+  add_test(NAME faults_matrix COMMAND cocarry-faults --quiet --out ${CMAKE_BINARY_DIR}/faults)
+  set_tests_properties(faults_matrix PROPERTIES LABELS "host;long" TIMEOUT 14400)
+endif()
