@@ -21,10 +21,13 @@ enum class SeqVerdict : std::uint8_t {
 
 /// Sequence rule: d = (seq - last_seq) mod 2^16. d == 0 or d >= 2^15: duplicate / reordered,
 /// dropped. 1 <= d < 2^15: accepted, d - 1 frames counted as lost. An unsynced stream (start,
-/// or stale) accepts any sequence number (devices may restart at 0).
+/// or stale) accepts any sequence number (devices may restart at 0) except, once it has been
+/// fresh, the last one it accepted: a device stuck repeating its last frame would otherwise
+/// resync on every repeat and look alive one frame in three (the fault campaign's ft_stale).
 constexpr SeqVerdict check_sequence(StreamTracker& t, std::uint16_t seq, std::uint32_t& lost) {
   lost = 0;
   if (!t.synced) {
+    if (t.ever_fresh && seq == t.last_seq) return SeqVerdict::kDuplicate;
     t.synced = true;
     t.last_seq = seq;
     return SeqVerdict::kAccept;

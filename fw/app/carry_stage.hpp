@@ -185,10 +185,11 @@ class CarryStage {
   }
 
   /// One tick. q_model: the whole-body controller's model state (the next tick starts from it).
+  /// joints_ok: no joint lost (joint_health.hpp): a lost joint is a sensor fault of the carry.
   void step(std::uint64_t tick, const ModelT& m, DataT& d, const ConfigVector& q_model, const wpg::WpgReference<S>& ref,
-            const estim::RobotStateEstimate<S>& est, bool qp_ok) {
+            const estim::RobotStateEstimate<S>& est, bool qp_ok, bool joints_ok = true) {
     if (!enabled_) return;
-    fill_inputs(tick, m, d, q_model, ref, est, qp_ok);
+    fill_inputs(tick, m, d, q_model, ref, est, qp_ok, joints_ok);
     const fsm::FsmOutput& o = fsm_.step(in_);
     after_step(o);
     posture_changed_ = false;
@@ -361,7 +362,8 @@ class CarryStage {
   void clear_requests() { start_ = place_ = reset_ = role_edge_ = false; }
 
   void fill_inputs(std::uint64_t tick, const ModelT& m, DataT& d, const ConfigVector& q_model,
-                   const wpg::WpgReference<S>& ref, const estim::RobotStateEstimate<S>& est, bool qp_ok) {
+                   const wpg::WpgReference<S>& ref, const estim::RobotStateEstimate<S>& est, bool qp_ok,
+                   bool joints_ok) {
     const fsm::State state = fsm_.state();
     fsm::FsmInputs& in = in_;
     in.tick = tick;
@@ -380,8 +382,9 @@ class CarryStage {
     for (int i = 0; i < fsm::kWrists; ++i) in.wrist_force[i] = est.hand_force_world[i].template cast<double>();
     // The estimates the FSM thresholds: the wrist wrenches and the attitude (its CoM velocity). A
     // rejected encoder or ankle sample (in SIL: the unloaded swing ankle's servo ringing, flagged
-    // by the board) degrades the stabilizer's feedback only (docs/wbc.md), not the carrying.
-    in.sensors_ok = ok(est.wrench_status) && ok(est.attitude_status);
+    // by the board) degrades the stabilizer's feedback only (docs/wbc.md), not the carrying; a
+    // joint lost for good (a silent driver, an alarm) is a sensor fault.
+    in.sensors_ok = ok(est.wrench_status) && ok(est.attitude_status) && joints_ok;
     in.qp_ok = qp_ok;
     // Forward kinematics of the grasp frames on the model state.
     model::forward_kinematics(m, d, q_model);

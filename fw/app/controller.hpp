@@ -23,6 +23,7 @@
 #include "boards/hal/board.hpp"
 #include "fw/app/carry_stage.hpp"
 #include "fw/app/command.hpp"
+#include "fw/app/joint_health.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/app/sensor_input.hpp"
 #include "fw/app/servo_gains.hpp"
@@ -155,6 +156,7 @@ class Controller {
   const WalkingStage<S>& walking() const { return walking_; }
   WalkingStage<S>& walking() { return walking_; }
   const hal::SensorFrame& frame() const { return frame_; }
+  const JointHealth& joint_health() const { return joint_health_; }
   const hal::CommandFrame& command() const { return cmd_; }
 
  private:
@@ -195,6 +197,7 @@ class Controller {
   hal::CommandFrame cmd_{};
   Status read_status_ = Status::kNotReady;
   InputFaults faults_{};
+  JointHealth joint_health_{};
   estim::RobotSensors<S> sensors_{};
   wpg::WpgReference<S> ref_{};
   wpg::WpgStatus plan_status_ = wpg::WpgStatus::kNotReady;

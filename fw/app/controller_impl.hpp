@@ -70,6 +70,7 @@ Status Controller<Board, S>::read(const exec::FrameContext& ctx) {
   apply_commands();  // the start of the tick: commands act on this tick's stages
   read_status_ = board_->read(frame_);
   faults_ = to_robot_sensors(frame_, sensors_);
+  joint_health_.update(frame_, frame_.n_joints < kNj ? frame_.n_joints : kNj);
   if (phase_ == Phase::kStartup && faults_.joints == 0 && frame_.n_joints == kNj) {
     for (int j = 0; j < kNj; ++j) q_start_(j) = static_cast<S>(frame_.joints[j].q);
     ramp_start_ = ctx.frame_start;
@@ -135,7 +136,7 @@ Status Controller<Board, S>::step_mode(const exec::FrameContext& ctx) {
     // from the mode in force (applied in double support below, like any mode request).
     const wbc::TickOutput<S>& o = tick_.output();
     carry_.step(ctx.tick, model_, data_, tick_.controller().output().q, ref_, estimator_.output(),
-                o.wbc_status == wbc::WbcStatus::kOk);
+                o.wbc_status == wbc::WbcStatus::kOk, joint_health_.ok());
     carry_.manipulation(manip_);
     if (carry_.posture_changed()) tick_.set_posture(carry_.posture(), carry_.posture_weight());
     const ModeCommand m = carry_.mode();
@@ -276,6 +277,8 @@ Status Controller<Board, S>::publish(const exec::FrameContext& ctx) {
   r.read_status = static_cast<std::uint8_t>(read_status_);
   r.input_faults = static_cast<std::uint16_t>(faults_.joints + faults_.ft + faults_.imu);
   r.bus = frame_.health;
+  r.joints_lost = joint_health_.lost();
+  r.joints_alarmed = joint_health_.alarmed();
   if (phase_ == Phase::kActive || phase_ == Phase::kSafeStop) {
     const estim::RobotStateEstimate<S>& e = estimator_.output();
     const wbc::TickOutput<S>& o = tick_.output();

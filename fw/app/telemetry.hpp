@@ -40,6 +40,8 @@ struct TelemetryRecord {
   std::uint8_t read_status = 0;     ///< cocarry::Status of board.read()
   std::uint16_t input_faults = 0;   ///< samples the board did not validate this frame
   hal::BusHealth bus{};             ///< the board's cumulative bus counters (CRC, lost, stale, ...)
+  std::uint16_t joints_lost = 0;    ///< joints invalid for longer than JointHealth::kLostAfterTicks
+  std::uint16_t joints_alarmed = 0; ///< joints whose driver reports an alarm
   std::uint16_t qp_iterations = 0;
   std::uint32_t plan_sequence = 0;
   double com_ref[3] = {0, 0, 0};     ///< [m] WPG reference

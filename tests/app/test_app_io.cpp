@@ -1,10 +1,11 @@
 // fw/app's pure pieces: the board frame -> estimator samples conversion (sample validation:
-// a sample the board did not validate reaches the estimators as NaN and is counted), the mode
-// request validation, and the servo gain table.
+// a sample the board did not validate reaches the estimators as NaN and is counted), the lost-
+// joint monitor, the mode request validation, and the servo gain table.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "fw/app/joint_health.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/app/sensor_input.hpp"
 #include "fw/app/servo_gains.hpp"
@@ -73,6 +74,48 @@ TEST(AppSensorInput, UnvalidatedSamplesBecomeNanAndAreCounted) {
   f = valid_frame();
   f.n_joints = model::kNjoints - 2;
   EXPECT_EQ(to_robot_sensors(f, s).joints, 2);
+}
+
+// A joint is lost after kLostAfterTicks invalid frames in a row (not one frame earlier), at once
+// when its driver reports an alarm, and recovers with its first valid alarm-free sample.
+TEST(AppJointHealth, LostAfterItsTimeOrAtOnceOnAnAlarm) {
+  hal::SensorFrame f = valid_frame();
+  JointHealth h;
+  h.update(f, model::kNjoints);
+  EXPECT_TRUE(h.ok());
+  f.joints[5].valid = false;
+  for (int k = 1; k < JointHealth::kLostAfterTicks; ++k) {
+    h.update(f, model::kNjoints);
+    ASSERT_TRUE(h.ok()) << "lost after " << k << " invalid frames";
+  }
+  h.update(f, model::kNjoints);
+  EXPECT_FALSE(h.ok());
+  EXPECT_EQ(h.lost(), 1);
+  // An intermittent joint (valid every other frame, like a ringing servo) is never lost.
+  JointHealth g;
+  for (int k = 0; k < 4 * JointHealth::kLostAfterTicks; ++k) {
+    f.joints[5].valid = (k % 2) == 0;
+    g.update(f, model::kNjoints);
+    ASSERT_TRUE(g.ok()) << k;
+  }
+  f.joints[5].valid = true;
+  h.update(f, model::kNjoints);
+  EXPECT_TRUE(h.ok());
+  f.joints[9].alarms = hal::alarm::kOverCurrent;
+  h.update(f, model::kNjoints);
+  EXPECT_FALSE(h.ok());
+  EXPECT_EQ(h.alarmed(), 1);
+  EXPECT_EQ(h.lost(), 0);
+  f.joints[9].alarms = 0;
+  f.joints[9].servo = hal::ServoState::kFault;  // a latched fault without alarm bits
+  h.update(f, model::kNjoints);
+  EXPECT_EQ(h.alarmed(), 1);
+  // Joints beyond n are not looked at.
+  JointHealth e;
+  f.joints[9].servo = hal::ServoState::kOn;
+  f.joints[model::kNjoints - 1].alarms = hal::alarm::kDriverFault;
+  e.update(f, model::kNjoints - 1);
+  EXPECT_TRUE(e.ok());
 }
 
 TEST(AppMode, RequestsAreValidated) {

@@ -66,5 +66,22 @@ TEST(Stream, StaleAfterTimeoutOnceThenResyncs) {
   EXPECT_EQ(lost, 0u);
 }
 
+TEST(Stream, AStuckDeviceRepeatingItsLastFrameStaysStale) {
+  StreamTracker t;
+  const hal::Nanoseconds timeout{12'000'000};
+  std::uint32_t lost = 0;
+  EXPECT_EQ(check_sequence(t, 7, lost), SeqVerdict::kAccept);
+  mark_fresh(t, hal::Nanoseconds{0});
+  EXPECT_EQ(check_sequence(t, 7, lost), SeqVerdict::kDuplicate);  // the repeat, while synced
+  EXPECT_TRUE(update_staleness(t, hal::Nanoseconds{15'000'000}, timeout));
+  // After the stale event the same frame keeps coming: still a duplicate, no resync.
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(check_sequence(t, 7, lost), SeqVerdict::kDuplicate);
+  EXPECT_FALSE(t.synced);
+  EXPECT_TRUE(t.stale);
+  // Any other number (the device restarted, or moved on) resyncs.
+  EXPECT_EQ(check_sequence(t, 8, lost), SeqVerdict::kAccept);
+  EXPECT_TRUE(t.synced);
+}
+
 }  // namespace
 }  // namespace cocarry::bus
