@@ -210,7 +210,18 @@ class CarryStage {
           carried_waist_pitch(d.oRf[torso_frame_].template cast<double>(), torso_target,
                               static_cast<double>(q_model(7 + arm_[kWaistPitch])), waist_pitch_lower_, waist_pitch_upper_));
       posture_changed_ = true;
-    } else if (o.state_changed && o.state != fsm::State::kSafeHold) {
+    } else if (o.state_changed && o.state == fsm::State::kSafeHold) {
+      // A fault while held: the upper body freezes where it is, as stiffly as in the carry. From
+      // the carry that is already the posture; from the lift or the place, q0's uniform posture
+      // let the QP swing the held arms with the CoM (eq. 49-50 have no hand task): the object
+      // sagged, the partner took up to 250 N and the object slipped out (the fault campaign's
+      // wrist dropout during the lift).
+      for (int k = 0; k < kArmJoints; ++k) {
+        posture_(arm_[k]) = q_model(7 + arm_[k]);
+        posture_weight_(arm_[k]) = static_cast<S>(settings_.carry_arm_posture_weight);
+      }
+      posture_changed_ = true;
+    } else if (o.state_changed) {
       // Every other state: q0's posture (the hands' own tasks place them), uniform weight; a
       // place keeps the carried arms as its posture reference.
       if (o.state != fsm::State::kPlace) posture_ = q0_posture_;

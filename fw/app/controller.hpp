@@ -24,6 +24,7 @@
 #include "fw/app/carry_stage.hpp"
 #include "fw/app/command.hpp"
 #include "fw/app/joint_health.hpp"
+#include "fw/app/median3.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/app/sensor_input.hpp"
 #include "fw/app/servo_gains.hpp"
@@ -198,6 +199,7 @@ class Controller {
   Status read_status_ = Status::kNotReady;
   InputFaults faults_{};
   JointHealth joint_health_{};
+  Median3 wrist_median_[2][2];  ///< [wrist][force, torque]
   estim::RobotSensors<S> sensors_{};
   wpg::WpgReference<S> ref_{};
   wpg::WpgStatus plan_status_ = wpg::WpgStatus::kNotReady;

@@ -103,6 +103,7 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
   unsigned long overruns0 = 0, skipped0 = 0;
   double hext0[3] = {0, 0, 0}, hext_change = 0;
   bool input_fault_seen = false, safe_stop_after = false;
+  int last_state = -1;
   double above_s = 0, above_max_s = 0;
   const double window = std::min(f.duration_s, o.open_window_s);
 
@@ -130,6 +131,13 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
     }
     inj.tick();
     if (row.t_inject >= 0) {
+      if (rn.fsm_state() != last_state && rn.fsm_state() >= 0) {
+        if (last_state >= 0) {
+          row.states_after += row.states_after.empty() ? "" : ", ";
+          row.states_after += std::string(fsm::to_string(static_cast<fsm::State>(rn.fsm_state()))) + fmt(" %.2f", t);
+        }
+        last_state = rn.fsm_state();
+      }
       input_fault_seen = input_fault_seen || rec.input_faults > 0;
       hext_change = std::max(hext_change, std::hypot(rec.h_ext[0] - hext0[0], rec.h_ext[1] - hext0[1], rec.h_ext[2] - hext0[2]));
       safe_stop_after = safe_stop_after || ex.safe_stopped();
@@ -261,16 +269,17 @@ std::string to_markdown(const std::vector<RowResult>& rows, const CampaignOption
     << o.force.quasi_static_N << " N quasi-static, " << o.force.transient_N << " N transient (at most "
     << o.force.transient_max_s << " s above " << o.force.quasi_static_N << " N). Runs end " << o.settle_s
     << " s after the fault's window.\n\n";
-  m << "| scenario | fault | phase | result | t inject [s] | fault taken | failed checks | partner max [N] | wall [s] |\n";
-  m << "|---|---|---|---|---|---|---|---|---|\n";
+  m << "| scenario | fault | phase | result | t inject [s] | fault taken | states after [s] | failed checks | partner max [N] | wall [s] |\n";
+  m << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RowResult& r : rows) {
     m << "| " << r.scenario << " | " << r.fault << " | " << r.phase << " | ";
     if (!r.applicable) {
-      m << "n/a | | | " << r.not_applicable << " | | |\n";
+      m << "n/a | | | | " << r.not_applicable << " | | |\n";
       continue;
     }
     m << (r.pass() ? "pass" : "**FAIL**") << " | " << (r.reached ? fmt("%.2f", r.t_inject) : "-") << " | "
-      << (r.fault_taken.empty() ? "-" : r.fault_taken + " " + r.fault_from + " -> " + r.fault_to) << " | ";
+      << (r.fault_taken.empty() ? "-" : r.fault_taken + " " + r.fault_from + " -> " + r.fault_to) << " | "
+      << r.states_after << " | ";
     bool first = true;
     for (const Check& c : r.checks)
       if (!c.pass) {
@@ -300,6 +309,7 @@ std::string to_json(const std::vector<RowResult>& rows, const CampaignOptions& o
       << ", \"partner_force_max_N\": " << hio::json_number(r.force_max_N, "%.2f")
       << ", \"fault_taken\": " << hio::json_string(r.fault_taken) << ", \"fault_from\": " << hio::json_string(r.fault_from)
       << ", \"fault_to\": " << hio::json_string(r.fault_to) << ", \"fault_tick\": " << r.fault_tick
+      << ", \"states_after\": " << hio::json_string(r.states_after)
       << ", \"wall_s\": " << hio::json_number(r.wall_s, "%.2f") << ", \"checks\": {";
     for (std::size_t k = 0; k < r.checks.size(); ++k)
       j << (k ? ", " : "") << hio::json_string(r.checks[k].name) << ": {\"pass\": " << (r.checks[k].pass ? "true" : "false")

@@ -47,6 +47,7 @@ struct RowResult {
   std::string fault_taken;     ///< first FSM fault transition after the injection ("" none)
   std::string fault_from, fault_to;
   std::uint64_t fault_tick = 0;
+  std::string states_after;    ///< FSM states entered after the injection: "lift 14.20, carry 15.01"
   double wall_s = 0;
   bool pass() const;
 };

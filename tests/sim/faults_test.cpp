@@ -69,6 +69,25 @@ TEST(Faults, AShortCrcBurstIsCountedAndTolerated) {
   for (const Check& c : r.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
 }
 
+// A wrist dropout during the lift: sensor_fault, lift -> safe_hold, and the held stretcher stays
+// up with the partner's force under the limit (the safe hold freezes the upper body; with q0's
+// posture the arms swung, the partner took 250 N and the stretcher slipped out).
+TEST(Faults, WristDropoutDuringTheLiftHoldsTheObject) {
+  const RowResult r = run_row(scenario("carry_stretcher"), *find_fault("ft_dropout"), Phase::kLift, CampaignOptions{});
+  ASSERT_TRUE(r.reached);
+  for (const Check& c : r.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
+  EXPECT_EQ(r.fault_from, "lift");
+  EXPECT_EQ(r.fault_to, "safe_hold");
+}
+
+// A one-frame 500 N spike on the wrist during the squeeze: no transition, no fall (the wrist
+// median; on its own the spike latched the guarded squeeze short of the handle and the robot fell).
+TEST(Faults, AOneFrameWristSpikeDuringTheSqueezeChangesNothing) {
+  const RowResult r = run_row(scenario("carry_stretcher"), *find_fault("ft_spike_+500N"), Phase::kGrasp, CampaignOptions{});
+  ASSERT_TRUE(r.reached);
+  for (const Check& c : r.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
+}
+
 TEST(Faults, PhasesOutsideAFaultsSetAreNotApplicable) {
   const RowResult r = run_row(scenario("carry_stretcher"), *find_fault("partner_lets_go"), Phase::kWalk, quick());
   EXPECT_FALSE(r.applicable);
