@@ -186,10 +186,11 @@ class CarryStage {
   }
 
   /// One tick. q_model: the whole-body controller's model state (the next tick starts from it).
+  /// joints_ok: no joint lost (joint_health.hpp): a lost joint is a sensor fault of the carry.
   void step(std::uint64_t tick, const ModelT& m, DataT& d, const ConfigVector& q_model, const wpg::WpgReference<S>& ref,
-            const estim::RobotStateEstimate<S>& est, bool qp_ok) {
+            const estim::RobotStateEstimate<S>& est, bool qp_ok, bool joints_ok = true) {
     if (!enabled_) return;
-    fill_inputs(tick, m, d, q_model, ref, est, qp_ok);
+    fill_inputs(tick, m, d, q_model, ref, est, qp_ok, joints_ok);
     const fsm::FsmOutput& o = fsm_.step(in_);
     after_step(o);
     posture_changed_ = false;
@@ -209,7 +210,18 @@ class CarryStage {
           carried_waist_pitch(d.oRf[torso_frame_].template cast<double>(), torso_target,
                               static_cast<double>(q_model(7 + arm_[kWaistPitch])), waist_pitch_lower_, waist_pitch_upper_));
       posture_changed_ = true;
-    } else if (o.state_changed && o.state != fsm::State::kSafeHold) {
+    } else if (o.state_changed && o.state == fsm::State::kSafeHold) {
+      // A fault while held: the upper body freezes where it is, as stiffly as in the carry. From
+      // the carry that is already the posture; from the lift or the place, q0's uniform posture
+      // let the QP swing the held arms with the CoM (eq. 49-50 have no hand task): the object
+      // sagged, the partner took up to 250 N and the object slipped out (the fault campaign's
+      // wrist dropout during the lift).
+      for (int k = 0; k < kArmJoints; ++k) {
+        posture_(arm_[k]) = q_model(7 + arm_[k]);
+        posture_weight_(arm_[k]) = static_cast<S>(settings_.carry_arm_posture_weight);
+      }
+      posture_changed_ = true;
+    } else if (o.state_changed) {
       // Every other state: q0's posture (the hands' own tasks place them), uniform weight; a
       // place keeps the carried arms as its posture reference.
       if (o.state != fsm::State::kPlace) posture_ = q0_posture_;
@@ -361,7 +373,8 @@ class CarryStage {
   void clear_requests() { start_ = place_ = reset_ = role_edge_ = false; }
 
   void fill_inputs(std::uint64_t tick, const ModelT& m, DataT& d, const ConfigVector& q_model,
-                   const wpg::WpgReference<S>& ref, const estim::RobotStateEstimate<S>& est, bool qp_ok) {
+                   const wpg::WpgReference<S>& ref, const estim::RobotStateEstimate<S>& est, bool qp_ok,
+                   bool joints_ok) {
     const fsm::State state = fsm_.state();
     fsm::FsmInputs& in = in_;
     in.tick = tick;
@@ -380,8 +393,9 @@ class CarryStage {
     for (int i = 0; i < fsm::kWrists; ++i) in.wrist_force[i] = est.hand_force_world[i].template cast<double>();
     // The estimates the FSM thresholds: the wrist wrenches and the attitude (its CoM velocity). A
     // rejected encoder or ankle sample (in SIL: the unloaded swing ankle's servo ringing, flagged
-    // by the board) degrades the stabilizer's feedback only (docs/wbc.md), not the carrying.
-    in.sensors_ok = ok(est.wrench_status) && ok(est.attitude_status);
+    // by the board) degrades the stabilizer's feedback only (docs/wbc.md), not the carrying; a
+    // joint lost for good (a silent driver, an alarm) is a sensor fault.
+    in.sensors_ok = ok(est.wrench_status) && ok(est.attitude_status) && joints_ok;
     in.qp_ok = qp_ok;
     // Forward kinematics of the grasp frames on the model state.
     model::forward_kinematics(m, d, q_model);

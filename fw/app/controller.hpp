@@ -23,6 +23,8 @@
 #include "boards/hal/board.hpp"
 #include "fw/app/carry_stage.hpp"
 #include "fw/app/command.hpp"
+#include "fw/app/joint_health.hpp"
+#include "fw/app/median3.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/app/parameters.hpp"
 #include "fw/app/sensor_input.hpp"
@@ -170,6 +172,7 @@ class Controller {
   const WalkingStage<S>& walking() const { return walking_; }
   WalkingStage<S>& walking() { return walking_; }
   const hal::SensorFrame& frame() const { return frame_; }
+  const JointHealth& joint_health() const { return joint_health_; }
   const hal::CommandFrame& command() const { return cmd_; }
 
  private:
@@ -219,6 +222,8 @@ class Controller {
   hal::CommandFrame cmd_{};
   Status read_status_ = Status::kNotReady;
   InputFaults faults_{};
+  JointHealth joint_health_{};
+  Median3 wrist_median_[2][2];  ///< [wrist][force, torque]
   estim::RobotSensors<S> sensors_{};
   wpg::WpgReference<S> ref_{};
   wpg::WpgStatus plan_status_ = wpg::WpgStatus::kNotReady;
