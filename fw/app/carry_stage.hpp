@@ -15,11 +15,12 @@
 //            a carry whose leader velocity is zero), WbcState, ManipulationReference, the
 //            gripper command (SIL: the plant's grasp model reads it).
 //
-// Grasp frames: the whole-body controller's grasp points are the model's "RightGrasp" /
-// "LeftGrasp" frames (slots 0 / 1); fw/fsm's right / left hand frames map onto them. A case with a
-// body frame (shoulder, chest, upper arm) needs model frames the firmware robot does not have:
-// configure() refuses it. Orientation: fw/fsm's identity (palm down, fingers forward in the stance
-// heading) is the hand's orientation in the standing posture q0 (a fixed offset per hand).
+// Grasp frames (grasp_slots.hpp): fw/fsm's right / left hand frames are the whole-body
+// controller's grasp points 0 / 1 (the model's "RightGrasp" / "LeftGrasp"), the case's body frame
+// (chest, right shoulder) point 2. Hand orientation: fw/fsm's identity (palm down, fingers forward
+// in the stance heading) is the hand's orientation in the standing posture q0 (a fixed offset per
+// hand). A body frame is servoed in position only: its orientation is the link's, which the
+// posture and the torso set (a 6D chest target would turn the whole torso to the case's normal).
 //
 // Allocation-free, no exceptions, bounded loops; all storage in the object.
 #include <cmath>
@@ -27,6 +28,7 @@
 
 #include <Eigen/Geometry>
 
+#include "fw/app/grasp_slots.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/core/spatial/rotation.hpp"
 #include "fw/core/status.hpp"
@@ -70,12 +72,7 @@ struct CarrySettings {
     if (carry_distance < 0.0 || carry_distance > 100.0) return Status::kOutOfRange;
     if (!std::isfinite(carry_arm_posture_weight) || carry_arm_posture_weight < 0.0 || carry_arm_posture_weight > 1e4)
       return Status::kOutOfRange;
-    const fsm::CarryCase& c = fsm::carry_case(task.case_id);
-    for (int i = 0; i < c.point_count && i < fsm::kMaxGraspPoints; ++i) {
-      if (fsm::uses(c.points[i], task.variant) && fsm::wrist_sensor_index(c.points[i].frame) < 0) {
-        return Status::kInvalidInput;  // a body frame: no such frame on the firmware robot's model
-      }
-    }
+    if (refusal(task) != nullptr) return Status::kInvalidInput;  // grasp_slots.hpp says why
     return Status::kOk;
   }
 };
@@ -115,9 +112,11 @@ class CarryStage {
   static constexpr int kWaistPitch = 1;  ///< WAIST_P in the carried joints' list
   using JointVector = Eigen::Matrix<S, model::kNjoints, 1>;
 
-  /// grasp_frame: the WBC's grasp frames [right, left]; q0: the standing posture (the hand
-  /// orientation offsets). Not real-time.
-  Status configure(const CarrySettings& s, const ModelT& m, DataT& d, const ConfigVector& q0, const int (&grasp_frame)[kHands]) {
+  /// grasp_frame: the WBC's grasp frames [right, left]; body_frame: its grasp point 2, the model
+  /// frame of the case's body frame (-1: the case has none; assign_grasp_slots()); q0: the
+  /// standing posture (the hand orientation offsets). Not real-time.
+  Status configure(const CarrySettings& s, const ModelT& m, DataT& d, const ConfigVector& q0, const int (&grasp_frame)[kHands],
+                   int body_frame = -1) {
     settings_ = s;
     enabled_ = false;
     const Status v = s.validate();
@@ -129,6 +128,9 @@ class CarryStage {
       if (grasp_frame[i] < 0) return Status::kInvalidInput;
       frame_[i] = grasp_frame[i];
     }
+    body_ = body_frame_of(s.task);
+    body_frame_ = body_frame;
+    if ((body_ != fsm::BodyFrame::kCount) != (body_frame_ >= 0)) return Status::kInvalidInput;
     // Feet heading of q0 = 0 by construction (robot_standing_configuration).
     for (int i = 0; i < kHands; ++i) {
       const Mat3 R = d.oRf[frame_[i]];
@@ -264,9 +266,16 @@ class CarryStage {
   void manipulation(wbc::ManipulationReference<S>& manip) const {
     const fsm::FsmOutput& o = fsm_.output();
     bool used[kHands] = {false, false};
+    bool body_used = false;
     for (int k = 0; k < o.grasp_count && k < fsm::kMaxGraspPoints; ++k) {
       const int i = fsm::wrist_sensor_index(o.grasp[k].frame);
-      if (i < 0) continue;
+      if (i < 0) {
+        if (body_frame_ < 0 || o.grasp[k].frame != body_) continue;
+        body_used = true;  // position only: the link's own orientation
+        manip.grasp[kBodySlot].p = o.grasp[k].position.template cast<S>();
+        manip.grasp[kBodySlot].R = body_R_.template cast<S>();
+        continue;
+      }
       used[i] = true;
       manip.grasp[i].p = o.grasp[k].position.template cast<S>();
       manip.grasp[i].R = settings_.hand_orientation
@@ -277,6 +286,10 @@ class CarryStage {
       if (used[i]) continue;
       manip.grasp[i].p = hand_p_[i].template cast<S>();
       manip.grasp[i].R = hand_R_[i].template cast<S>();
+    }
+    if (body_frame_ >= 0 && !body_used) {
+      manip.grasp[kBodySlot].p = body_p_.template cast<S>();
+      manip.grasp[kBodySlot].R = body_R_.template cast<S>();
     }
     // Object frame o of the WBC = the anchor grasp frame (slot 0, robot_default_settings): its
     // set point is where the anchor is when the object is at the FSM's o_des.
@@ -393,6 +406,12 @@ class CarryStage {
     for (auto& p : in.frame_position) p.setZero();
     in.frame_position[static_cast<int>(fsm::BodyFrame::kRightHand)] = hand_p_[0];
     in.frame_position[static_cast<int>(fsm::BodyFrame::kLeftHand)] = hand_p_[1];
+    if (body_frame_ >= 0) {
+      model::update_frame_placement(m, d, body_frame_);
+      body_p_ = d.opf[body_frame_].template cast<double>();
+      body_R_ = d.oRf[body_frame_].template cast<double>();
+      in.frame_position[static_cast<int>(body_)] = body_p_;
+    }
     Eigen::Isometry3d H = Eigen::Isometry3d::Identity();
     H.linear() = hand_R_[0];
     H.translation() = hand_p_[0];
@@ -452,6 +471,10 @@ class CarryStage {
   Eigen::Matrix3d hand_offset_[kHands] = {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   Eigen::Vector3d hand_p_[kHands] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   Eigen::Matrix3d hand_R_[kHands] = {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
+  fsm::BodyFrame body_ = fsm::BodyFrame::kCount;  ///< the case's body frame (kCount: none)
+  int body_frame_ = -1;                           ///< its model frame (WBC grasp point 2)
+  Eigen::Vector3d body_p_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d body_R_ = Eigen::Matrix3d::Identity();
   PerceivedObject perceived_{};
   Eigen::Isometry3d rel_ = Eigen::Isometry3d::Identity();  ///< anchor hand -> object O
   bool rel_valid_ = false;

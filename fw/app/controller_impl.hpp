@@ -23,6 +23,8 @@ Status Controller<Board, S>::init(Board& board, const AppSettings<S>* settings) 
   }
   const Status v = settings_.validate();
   if (!ok(v)) return v;
+  // The carrying task's body frame, if any, becomes the whole-body controller's grasp point 2.
+  if (settings_.carry.enabled && !ok(assign_grasp_slots(settings_.carry.task, settings_.tick.wbc))) return Status::kInvalidInput;
   if (!ok(tick_.configure(model_, settings_.tick, q0_))) return Status::kInvalidInput;
   const Eigen::Quaternion<S> base0(q0_(6), q0_(3), q0_(4), q0_(5));
   if (!ok(estimator_.configure(model_, settings_.estimation, base0))) return Status::kInvalidInput;
@@ -35,7 +37,8 @@ Status Controller<Board, S>::init(Board& board, const AppSettings<S>* settings) 
   }
   manip_.object = manip_.grasp[0];
   const int hands[2] = {settings_.tick.wbc.grasp_frame[0], settings_.tick.wbc.grasp_frame[1]};
-  if (!ok(carry_.configure(settings_.carry, model_, data_, q0_, hands))) return Status::kInvalidInput;
+  const int body = settings_.tick.wbc.n_grasp > kBodySlot ? settings_.tick.wbc.grasp_frame[kBodySlot] : -1;
+  if (!ok(carry_.configure(settings_.carry, model_, data_, q0_, hands, body))) return Status::kInvalidInput;
   ref_ = wpg::WpgReference<S>{};
   return Status::kOk;
 }

@@ -141,15 +141,20 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
       {BodyFrame::kRightHand, {{-1, 0, -1}, {0.90, 0, 0}}, {0, 0, -0.08}, {kPi, 0, 0}, kOneHandedOnly},
       {}, {}},
      2},
-    // pipe-front: far, side-side, body; front-wrap: the object hugged against the chest with both
-    // arms around its far face, or the right arm only (Fig. 7); the robot leads (Fig. 9).
+    // pipe-front: far, side-side, body; front-wrap: the object hugged against the chest, the
+    // forearms under it and the hands under its far edge (palm centres a hand's half-thickness,
+    // 0.03 m, below the bottom face), both arms or the right one only (Fig. 7); the robot leads
+    // (Fig. 9). The arms come from below: standing in q0 the forearms pass under an object at
+    // chest height, and the squeeze raises them to it (arms around its far face would have to
+    // pass through it). The stance leaves 0.10 m from the sole midpoint to the near face (q0's
+    // chest is 0.04 m ahead of it): the upper arms clear the face on the way in.
     {CaseId::kPipeFront, "pipe_front", RelativeTranslation::kFar, Facing::kSide, Facing::kSide, GraspType::kBody,
      Role::kLeader, kBothVariants, HandVariant::kTwoHanded, false, 0.05, {1.00, 0.125, 0.10}, 1.10,
-     {{{-1, 1, 0}, {0.35, 0.14, 0}}, -kHalfPi},
-     {{{+1, 1, 0}, {-0.35, 0.14, 0}}, -kHalfPi},
+     {{{-1, 1, 0}, {0.35, 0.10, 0}}, -kHalfPi},
+     {{{+1, 1, 0}, {-0.35, 0.10, 0}}, -kHalfPi},
      {{BodyFrame::kChest, {{-1, 1, 0}, {0.35, 0, 0}}, {0, 0.08, 0}, {0, -kHalfPi, 0}, kBothVariants},
-      {BodyFrame::kRightHand, {{-1, -1, 0}, {0.20, 0, 0}}, {-0.08, -0.06, 0}, {0, kHalfPi, 0}, kBothVariants},
-      {BodyFrame::kLeftHand, {{-1, -1, 0}, {0.50, 0, 0}}, {0.08, -0.06, 0}, {0, kHalfPi, 0}, kTwoHandedOnly},
+      {BodyFrame::kRightHand, {{-1, -1, -1}, {0.13, 0.02, -0.03}}, {0, 0, -0.08}, {kPi, 0, 0}, kBothVariants},
+      {BodyFrame::kLeftHand, {{-1, -1, -1}, {0.57, 0.02, -0.03}}, {0, 0, -0.08}, {kPi, 0, 0}, kTwoHandedOnly},
       {}},
      3},
 };

@@ -259,8 +259,11 @@ void parse_carry(Section c, Scenario& sc) {
     }
   }
   const Status st = cs.validate();
-  if (!ok(st)) fail(c.node(), std::string("controller.carry: the firmware refuses this carry (") + to_string(st) +
-                                  "; body-grasp cases need body frames the firmware robot's model does not have)");
+  if (!ok(st)) {
+    const char* why = ok(cs.task.validate()) ? app::refusal(cs.task) : nullptr;
+    fail(c.node(), std::string("controller.carry: the firmware refuses this carry (") + to_string(st) +
+                       (why != nullptr ? std::string(": ") + why : std::string()) + ")");
+  }
   c.finish();
 }
 

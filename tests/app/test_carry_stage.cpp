@@ -1,7 +1,8 @@
 // fw/app's carrying stage, its pure mappings: FSM output -> mode (a leader with nothing to track
 // stands), the WPG reference -> stance, a perceived pose (stance frame) -> world, the settings'
-// validation (body-grasp cases need model frames the firmware robot does not have).
+// validation, the grasp slots of the whole-body controller (the hands, the case's body frame).
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -91,10 +92,19 @@ TEST(AppCarryStage, SettingsRefuseBodyGraspCasesAndBadMissions) {
     s.task = fsm::default_task(id);
     EXPECT_EQ(s.validate(), Status::kOk) << fsm::to_string(id);
   }
-  for (fsm::CaseId id : {fsm::CaseId::kPipeShoulder, fsm::CaseId::kPipeSide, fsm::CaseId::kPipeFront}) {
-    s.task = fsm::default_task(id);
-    EXPECT_EQ(s.validate(), Status::kInvalidInput) << fsm::to_string(id);
+  // Body grasps with a chest or shoulder frame are carried; the upper-arm clamp is refused, with a reason.
+  for (fsm::CaseId id : {fsm::CaseId::kPipeShoulder, fsm::CaseId::kPipeFront}) {
+    for (fsm::HandVariant v : {fsm::HandVariant::kTwoHanded, fsm::HandVariant::kOneHanded}) {
+      s.task = fsm::default_task(id);
+      s.task.variant = v;
+      EXPECT_EQ(s.validate(), Status::kOk) << fsm::to_string(id) << " " << fsm::to_string(v);
+      EXPECT_EQ(refusal(s.task), nullptr);
+    }
   }
+  s.task = fsm::default_task(fsm::CaseId::kPipeSide);
+  EXPECT_EQ(s.validate(), Status::kInvalidInput);
+  ASSERT_NE(refusal(s.task), nullptr);
+  EXPECT_NE(std::string(refusal(s.task)).find("pipe_side"), std::string::npos);
   s.task = fsm::default_task(fsm::CaseId::kTable);
   s.carry_distance = -1.0;
   EXPECT_EQ(s.validate(), Status::kOutOfRange);
@@ -147,4 +157,41 @@ TEST(AppCarryStage, TheWaistTakesUpThePelvisLeanSoTheChestKeepsItsOrientation) {
   const Eigen::Matrix3d leaned_far(Eigen::AngleAxisd(-0.9, Eigen::Vector3d::UnitY()));
   EXPECT_EQ(CarryStage<double>::carried_waist_pitch(leaned_far, I, 0.0, lower, upper), lower);
   EXPECT_EQ(CarryStage<double>::carried_waist_pitch(leaned_far.transpose(), I, 0.5, lower, upper), upper);
+}
+
+// Each case's frames land in the whole-body controller's grasp points: the hands in 0 / 1, the
+// body frame in 2, on the link the case names (the chest on the torso, the shoulder on the
+// shoulder's pitch link); hand cases keep two points.
+TEST(AppCarryStage, BodyFramesBecomeTheControllersThirdGraspPoint) {
+  const model::RobotTables& t = model::robot::kTables;
+  struct Expect {
+    fsm::CaseId id;
+    const char* frame;  ///< model frame in slot 2, nullptr: none
+    const char* link;
+  };
+  const Expect cases[] = {{fsm::CaseId::kTable, nullptr, nullptr},
+                          {fsm::CaseId::kStretcher, nullptr, nullptr},
+                          {fsm::CaseId::kBucket, nullptr, nullptr},
+                          {fsm::CaseId::kPipeFront, "Chest", "WAIST_R_S"},
+                          {fsm::CaseId::kPipeShoulder, "RightShoulder", "R_SHOULDER_P_S"}};
+  for (const Expect& e : cases) {
+    SCOPED_TRACE(fsm::to_string(e.id));
+    wbc::WbcSettings<double> w;
+    ASSERT_EQ(wbc::robot_default_settings(w), Status::kOk);
+    ASSERT_EQ(assign_grasp_slots(fsm::default_task(e.id), w), Status::kOk);
+    EXPECT_EQ(w.grasp_frame[0], model::find_frame(t, "RightGrasp"));
+    EXPECT_EQ(w.grasp_frame[1], model::find_frame(t, "LeftGrasp"));
+    EXPECT_EQ(w.object_anchor, 0);
+    if (e.frame == nullptr) {
+      EXPECT_EQ(w.n_grasp, 2);
+      continue;
+    }
+    EXPECT_EQ(w.n_grasp, 3);
+    ASSERT_EQ(w.grasp_frame[kBodySlot], model::find_frame(t, e.frame));
+    EXPECT_EQ(t.frames[w.grasp_frame[kBodySlot]].body, model::find_body(t, e.link));
+    EXPECT_EQ(w.validate(), Status::kOk);
+  }
+  wbc::WbcSettings<double> w;
+  ASSERT_EQ(wbc::robot_default_settings(w), Status::kOk);
+  EXPECT_EQ(assign_grasp_slots(fsm::default_task(fsm::CaseId::kPipeSide), w), Status::kInvalidInput);
 }

@@ -12,7 +12,7 @@ cocarry_add_test(test_sim_determinism SOURCES determinism_test.cpp DEPS cocarry_
 cocarry_add_benchmark(bench_sim_rtf SOURCES bench_sim_rtf.cpp DEPS cocarry_sim_runner)
 # The plant's URDF adapter must agree with the model compiler's front end (same robot everywhere).
 if(TARGET cocarry_urdf)
-  cocarry_add_test(test_sim_frontend SOURCES frontend_test.cpp DEPS cocarry_sim_plant cocarry_urdf LABELS host TIMEOUT 60)
+  cocarry_add_test(test_sim_frontend SOURCES frontend_test.cpp DEPS cocarry_sim_plant cocarry_urdf cocarry_app LABELS host TIMEOUT 60)
   if(TARGET test_sim_frontend)
     target_compile_definitions(test_sim_frontend PRIVATE COCARRY_JVRC1_YAML="${PROJECT_SOURCE_DIR}/toolchain/robots/jvrc1.yaml")
   endif()

@@ -3,13 +3,18 @@
 //    (toolchain/robots/jvrc1.yaml: explicit joint list and locks) give the same robot;
 // 2. the Bullet multibody the plant builds carries the model compiler's masses, inertias and
 //    limits (read back from btMultiBody, not from the description);
-// 3. the collision meshes the front end carries reach every link the plant needs.
+// 3. the collision meshes the front end carries reach every link the plant needs;
+// 4. the firmware's body grasp frames (jvrc1.yaml) lie on the faces of the plant's collision boxes.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include <urdf_parser/urdf_parser.h>
 
 #include "sim/plant/multibody_builder.hpp"
 #include "sim/plant/robot_description.hpp"
+#include "fw/app/grasp_slots.hpp"
+#include "fw/wbc/robot_wbc.hpp"
 #include "toolchain/modelc/robot_description.hpp"
 
 using namespace cocarry;
@@ -117,4 +122,66 @@ TEST(SimFrontend, CollisionMeshesReachTheLinksThatTouchObjects) {
     }
   }
   EXPECT_GE(checked, 20);
+}
+
+// The body frames of fw/fsm (chest, right shoulder, right upper arm) on the firmware's model, in
+// its standing posture q0 (firmware forward kinematics), against the plant's collision box of the
+// link (Bullet's forward kinematics of the same q0, the box built from the convex hull file): the
+// frame's origin lies on one face of the box, inside its outline, and the frame's z axis (the
+// contact normal into the body) is that face's inward normal.
+TEST(SimFrontend, BodyGraspFramesLieOnThePlantsCollisionBoxes) {
+  static model::RobotModel<double> m;
+  static model::RobotData<double> d;
+  model::RobotModel<double>::ConfigVector q0;
+  ASSERT_TRUE(ok(model::build_robot_model(m)));
+  ASSERT_TRUE(ok(wbc::robot_standing_configuration(m, d, q0)));
+  model::forward_kinematics(m, d, q0);
+  model::update_frame_placements(m, d);
+
+  sim::RobotDescription a;
+  std::string err;
+  ASSERT_TRUE(sim::load_robot_description(sim::default_urdf_path(), sim::LoadOptions{}, a, err)) << err;
+  sim::MultibodyModel mb;
+  ASSERT_TRUE(sim::build_multibody(a, sim::jvrc1_build_options(), mb, err)) << err;
+  Eigen::VectorXd q = q0;  // same layout: base position, quaternion (x, y, z, w), joints in model order
+  mb.set_state(q);
+
+  struct Case {
+    fsm::BodyFrame frame;
+    const char* joint;  ///< the joint whose child link carries the frame
+  };
+  const Case cases[] = {{fsm::BodyFrame::kChest, "WAIST_R"},
+                        {fsm::BodyFrame::kRightShoulder, "R_SHOULDER_P"},
+                        {fsm::BodyFrame::kRightUpperArm, "R_SHOULDER_Y"}};
+  for (const Case& c : cases) {
+    const char* name = app::model_frame_name(c.frame);
+    SCOPED_TRACE(name);
+    const int f = model::find_frame(model::robot::kTables, name);
+    ASSERT_GE(f, 0);
+    const Eigen::Vector3d p = d.opf[f];
+    const Eigen::Vector3d n_in = d.oRf[f].col(2);
+    const btMultiBodyLinkCollider* col = mb.collider(a.body_of_joint(c.joint));
+    ASSERT_NE(col, nullptr);
+    ASSERT_EQ(col->getCollisionShape()->getShapeType(), COMPOUND_SHAPE_PROXYTYPE);
+    const auto* compound = static_cast<const btCompoundShape*>(col->getCollisionShape());
+    ASSERT_EQ(compound->getNumChildShapes(), 1);
+    ASSERT_EQ(compound->getChildShape(0)->getShapeType(), BOX_SHAPE_PROXYTYPE);
+    const auto* box = static_cast<const btBoxShape*>(compound->getChildShape(0));
+    const Eigen::Isometry3d T = sim::to_eigen(col->getWorldTransform() * compound->getChildTransform(0));
+    const Eigen::Vector3d h = sim::to_eigen(box->getHalfExtentsWithMargin());
+    const Eigen::Vector3d pb = T.inverse() * p;
+    const Eigen::Vector3d nb = T.linear().transpose() * -n_in;  // outward normal in the box frame
+    int k = 0;
+    nb.cwiseAbs().maxCoeff(&k);
+    const double side = nb(k) > 0 ? 1.0 : -1.0;
+    std::printf("%s: world (%.4f, %.4f, %.4f), box face %c%c, off the face %.2f mm, normal alignment %.4f\n", name, p.x(),
+                p.y(), p.z(), side > 0 ? '+' : '-', "xyz"[k], 1e3 * (side * pb(k) - h(k)), std::fabs(nb(k)));
+    EXPECT_GT(std::fabs(nb(k)), 0.999);              // z is a face normal
+    EXPECT_NEAR(side * pb(k), h(k), 0.003);          // on that face (3 mm: the hull's rounding to mm)
+    for (int j = 0; j < 3; ++j) {
+      if (j != k) {
+        EXPECT_LT(std::fabs(pb(j)), h(j)) << j;  // inside its outline
+      }
+    }
+  }
 }

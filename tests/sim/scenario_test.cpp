@@ -82,6 +82,10 @@ TEST(SimScenario, RefusesNonFiniteOutOfRangeDuplicateAndIgnoredKeys) {
   EXPECT_EQ(error_of("duration: 2\nlog: {every_ticks: 1e300}\n"),
             "bad.yaml:2: key 'log.every_ticks': must be in [1, 1000000], got 1e300");
   EXPECT_EQ(error_of(""), "bad.yaml:1: empty scenario (no keys; 'duration' is required)");
+  // A carrying case the firmware cannot do is refused with the firmware's reason.
+  EXPECT_EQ(error_of("duration: 2\ncontroller:\n  kind: firmware\n  carry:\n    case: pipe_side\n"),
+            std::string("bad.yaml:5: controller.carry: the firmware refuses this carry (invalid_input: ") +
+                cocarry::app::refusal(cocarry::fsm::default_task(cocarry::fsm::CaseId::kPipeSide)) + ")");
 }
 
 TEST(SimScenario, DirectoryIsNamedAsSuch) {

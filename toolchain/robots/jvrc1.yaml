@@ -28,3 +28,9 @@ frames:
   - {name: LeftHand, kind: hand, link: l_wrist}
   - {name: RightGrasp, kind: grasp, surface: RightGripper}
   - {name: LeftGrasp, kind: grasp, surface: LeftGripper}
+  # Body grasp points (spec Sect. 4.3.3: contact points without a force sensor), on the faces of
+  # the links' collision boxes (bounding boxes of convex/jvrc1/*-ch.txt, the plant's shapes);
+  # z is the contact normal from the object into the body.
+  - {name: Chest, kind: grasp, link: WAIST_R_S, xyz: [0.1145, 0.0, 0.20], rpy: [0, -1.5707963267948966, 0]}          # front face, mid-chest
+  - {name: RightShoulder, kind: grasp, link: R_SHOULDER_P_S, xyz: [0.0, 0.02, 0.0575], rpy: [3.141592653589793, 0, 0]}  # top face
+  - {name: RightUpperArm, kind: grasp, link: R_SHOULDER_Y_S, xyz: [-0.011, 0.041, -0.16], rpy: [1.5707963267948966, 0, 0]}  # inner face (towards the torso), mid-length
