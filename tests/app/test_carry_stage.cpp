@@ -84,7 +84,7 @@ TEST(AppCarryStage, PerceivedPoseGoesIntoTheWorldOfTheStance) {
   EXPECT_NEAR(fsm::yaw_of(o.orientation), kPi / 2 + 0.3, 1e-12);
 }
 
-TEST(AppCarryStage, SettingsRefuseBodyGraspCasesAndBadMissions) {
+TEST(AppCarryStage, SettingsRefusePipeSideAndBadMissions) {
   CarrySettings s;
   EXPECT_EQ(s.validate(), Status::kOk);  // disabled
   s.enabled = true;
