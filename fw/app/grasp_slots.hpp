@@ -71,12 +71,14 @@ Status assign_grasp_slots(const fsm::CarryTask& t, wbc::WbcSettings<S>& w) {
   if (w.grasp_frame[0] < 0 || w.grasp_frame[1] < 0) return Status::kInvalidInput;
   w.n_grasp = kHandSlots;
   w.object_anchor = 0;
+  w.n_hold = -1;
   w.grasp_frame[kBodySlot] = -1;
   const fsm::BodyFrame f = body_frame_of(t);
   if (f != fsm::BodyFrame::kCount) {
     w.grasp_frame[kBodySlot] = model::find_frame(tab, model_frame_name(f));
     if (w.grasp_frame[kBodySlot] < 0) return Status::kInvalidInput;
     w.n_grasp = kBodySlot + 1;
+    w.n_hold = kHandSlots;  // the hands hold together; the body contact slides on the object
   }
   return Status::kOk;
 }

@@ -33,6 +33,9 @@ struct WbcSettings {
   int n_grasp = 0;                            ///< number of grasp points p_gr,i
   int grasp_frame[kMaxGraspPoints] = {-1, -1, -1, -1};
   int object_anchor = 0;                      ///< grasp point the object frame o is attached to
+  /// Grasp points the hold constraints (Sect. 4.3.5) tie together: the first n_hold; -1: all
+  /// n_grasp (the spec). A body contact (chest) left out slides on the object instead.
+  int n_hold = -1;
   Mat3 object_R = Mat3::Identity();           ///< o in the anchor frame
   Vec3 object_p = Vec3::Zero();               ///< [m]
 
@@ -79,7 +82,8 @@ struct WbcSettings {
                      contact_position_gain >= S(0) && std::isfinite(contact_position_gain);
     const bool masks = contact_mask[kLeft] <= 0x3F && contact_mask[kRight] <= 0x3F;
     const bool counts = masks && generators >= 3 && generators <= kMaxGenerators && n_grasp >= 0 &&
-                        n_grasp <= kMaxGraspPoints && (n_grasp == 0 || (object_anchor >= 0 && object_anchor < n_grasp));
+                        n_grasp <= kMaxGraspPoints && (n_grasp == 0 || (object_anchor >= 0 && object_anchor < n_grasp)) &&
+                        n_hold >= -1 && n_hold <= n_grasp;
     const TaskGains<S> all[] = {com, torso, swing, grasp, object, posture};
     bool gains = true;
     for (const auto& g : all) gains = gains && g.stiffness >= S(0) && std::isfinite(g.stiffness + g.damping);

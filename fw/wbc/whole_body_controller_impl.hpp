@@ -347,7 +347,8 @@ void WholeBodyController<S, NB, NF>::build_constraints(const SubtaskConfig& cfg)
   }
   // Grasp hold (Sect. 4.3.5): p''_gr,i - p''_gr,i+1 = 0 for the n - 1 consecutive pairs.
   if (cfg.hold) {
-    for (int i = 0; i + 1 < settings_.n_grasp; ++i) {
+    const int held = settings_.n_hold < 0 ? settings_.n_grasp : settings_.n_hold;
+    for (int i = 0; i + 1 < held; ++i) {
       const int a = kSlotGrasp0 + i, b = kSlotGrasp0 + i + 1;
       Vec6 rel;
       rel.noalias() = (J_[a].leftCols(nv_) - J_[b].leftCols(nv_)).lazyProduct(v_.head(nv_));
@@ -466,7 +467,8 @@ const typename WholeBodyController<S, NB, NF>::Output& WholeBodyController<S, NB
     if (!cfg.contact[foot]) continue;
     for (int k = 0; k < 6; ++k) neq += static_cast<int>((settings_.contact_mask[foot] >> k) & 1u);
   }
-  if (cfg.hold && settings_.n_grasp > 1) neq += 6 * (settings_.n_grasp - 1);
+  const int held = settings_.n_hold < 0 ? settings_.n_grasp : settings_.n_hold;
+  if (cfg.hold && held > 1) neq += 6 * (held - 1);
   const int nineq = settings_.torque_limits ? nj_ : 0;
   qp_.resize(nv_ + n_lambda_, neq, nineq);  // within the fixed capacity: never allocates
   build_objective(ref, cfg);

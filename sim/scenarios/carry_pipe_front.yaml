@@ -7,7 +7,6 @@
 # palm is within 12 mm of its handle), lifts the beam 0.05 m with the partner, carries it forward
 # (across its length) at 0.1 m/s, places it back on the bench and releases it. Chest and arms
 # touch the beam (body-contact links): the forearms cradle it, the chest stops it.
-# Known to fail (docs/sim.md): the robot reaches the lift and stalls there.
 name: carry_pipe_front
 duration: 60.0
 controller:
@@ -17,7 +16,7 @@ controller:
     case: pipe_front
     role: leader
     lead_velocity: [0.1, 0.0, 0.0]
-    carry_distance: 2.2
+    carry_distance: 2.5
     hand_targets: pose             # palms up under the edge (position only: the forearms met the beam first)
     commands:
       - {t: 2.0, request: start}

@@ -184,9 +184,11 @@ TEST(AppCarryStage, BodyFramesBecomeTheControllersThirdGraspPoint) {
     EXPECT_EQ(w.object_anchor, 0);
     if (e.frame == nullptr) {
       EXPECT_EQ(w.n_grasp, 2);
+      EXPECT_EQ(w.n_hold, -1);  // both hands held together (eq. 48-50)
       continue;
     }
     EXPECT_EQ(w.n_grasp, 3);
+    EXPECT_EQ(w.n_hold, 2);  // the hands only: the body contact is not held to them
     ASSERT_EQ(w.grasp_frame[kBodySlot], model::find_frame(t, e.frame));
     EXPECT_EQ(t.frames[w.grasp_frame[kBodySlot]].body, model::find_body(t, e.link));
     EXPECT_EQ(w.validate(), Status::kOk);
@@ -194,4 +196,69 @@ TEST(AppCarryStage, BodyFramesBecomeTheControllersThirdGraspPoint) {
   wbc::WbcSettings<double> w;
   ASSERT_EQ(wbc::robot_default_settings(w), Status::kOk);
   EXPECT_EQ(assign_grasp_slots(fsm::default_task(fsm::CaseId::kPipeSide), w), Status::kInvalidInput);
+}
+
+// The front wrap through the stage: the object seen where the case's stance is the robot's own,
+// started, the FSM reaches the pregrasp (robot standing still in q0). The chest's pregrasp target
+// goes to the controller's third grasp point, in position only (the chest's own orientation), the
+// FSM reads the chest's forward kinematics, and the hand slots carry their own targets.
+TEST(AppCarryStage, PipeFrontPutsTheChestTargetInTheBodySlot) {
+  static model::RobotModel<double> m;
+  static model::RobotData<double> d;
+  ASSERT_EQ(model::build_robot_model(m), Status::kOk);
+  model::RobotModel<double>::ConfigVector q0;
+  ASSERT_EQ(wbc::robot_standing_configuration(m, d, q0), Status::kOk);
+  CarrySettings s;
+  s.enabled = true;
+  s.task = fsm::default_task(fsm::CaseId::kPipeFront);
+  wbc::WbcSettings<double> w;
+  ASSERT_EQ(wbc::robot_default_settings(w), Status::kOk);
+  ASSERT_EQ(assign_grasp_slots(s.task, w), Status::kOk);
+  const int hands[2] = {w.grasp_frame[0], w.grasp_frame[1]};
+  static CarryStage<double> stage;
+  EXPECT_EQ(stage.configure(s, m, d, q0, hands), Status::kInvalidInput);  // the case needs its body frame
+  ASSERT_EQ(stage.configure(s, m, d, q0, hands, w.grasp_frame[kBodySlot]), Status::kOk);
+
+  // Stance: the soles of q0 at x0, yaw 0. Object frame O so that the case's stance is that one:
+  // O yawed +90 deg, the stance offset (-hx + 0.35, hy + 0.10) in O lands on the sole midpoint.
+  const Eigen::Vector3d h = s.task.half_extents;
+  wpg::WpgReference<double> ref;
+  ref.left_foot = {0.07, 0.1, 0.0};
+  ref.right_foot = {0.07, -0.1, 0.0};
+  PerceivedObject p;
+  p.valid = true;
+  p.position = Eigen::Vector3d(h.y() + 0.10, h.x() - 0.35, 1.2);  // stance frame
+  p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()));
+  estim::RobotStateEstimate<double> est;
+  est.wrench_status = est.attitude_status = Status::kOk;
+  stage.perceive(p);
+  stage.request(CarryRequest::kStart);
+  std::uint64_t tick = 0;
+  for (; tick < 2000 && stage.output().state != fsm::State::kPregrasp; ++tick) stage.step(tick, m, d, q0, ref, est, true);
+  ASSERT_EQ(stage.output().state, fsm::State::kPregrasp);
+
+  const int chest = model::find_frame(model::robot::kTables, "Chest");
+  model::forward_kinematics(m, d, q0);
+  model::update_frame_placement(m, d, chest);
+  EXPECT_LT((stage.inputs().frame_position[static_cast<int>(fsm::BodyFrame::kChest)] - d.opf[chest]).norm(), 1e-12);
+  wbc::ManipulationReference<double> manip;
+  stage.manipulation(manip);
+  const fsm::FsmOutput& o = stage.output();
+  ASSERT_EQ(o.grasp_count, 3);
+  int seen = 0;
+  for (int k = 0; k < o.grasp_count; ++k) {
+    const fsm::GraspTarget& g = o.grasp[k];
+    const int slot = g.frame == fsm::BodyFrame::kChest ? kBodySlot : fsm::wrist_sensor_index(g.frame);
+    ASSERT_GE(slot, 0);
+    EXPECT_LT((manip.grasp[slot].p - g.position).norm(), 1e-12) << fsm::to_string(g.frame);
+    ++seen;
+  }
+  EXPECT_EQ(seen, 3);
+  EXPECT_LT((manip.grasp[kBodySlot].R - d.oRf[chest]).norm(), 1e-12);  // position only
+  // The chest's pregrasp: 0.08 m back from the near face, at O's height, ahead of the soles.
+  const fsm::GraspTarget& c = o.grasp[0];
+  ASSERT_EQ(c.frame, fsm::BodyFrame::kChest);
+  EXPECT_NEAR(c.position.x(), 0.07 + 0.10 - 0.08, 1e-9);
+  EXPECT_NEAR(c.position.y(), 0.0, 1e-9);
+  EXPECT_NEAR(c.position.z(), 1.2, 1e-9);
 }

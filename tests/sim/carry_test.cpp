@@ -111,3 +111,13 @@ TEST(SimCarry, StretcherFollowerWalksGraspsLiftsFollowsPlacesReleases) {
   const double half_weight = 0.5 * sc.object.mass * 9.81;
   EXPECT_NEAR(s.carry.force_mean, half_weight, half_weight / 3.0);
 }
+
+TEST(SimCarry, PipeFrontLeaderHugsLiftsCarriesPlacesReleases) {
+  // The front wrap (body grasp): the chest (the WBC's third grasp point, no force sensor, not
+  // held to the hands) on the beam's near face, the forearms under it, the palms under its far
+  // edge; the squeeze ends on the wrists' normal force. The robot leads; the beam is carried
+  // across its length, the partner follows at its other end.
+  Scenario sc;
+  const RunSummary s = run_file("carry_pipe_front.yaml", &sc);
+  expect_complete_carry(s, sc, 2.0, 0.025);  // half the case's 0.05 m lift
+}

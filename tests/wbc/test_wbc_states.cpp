@@ -104,6 +104,46 @@ TEST(WbcHold, HandsKeepZeroRelativeAccelerationWhileWalkingInDoubleSupport) {
   }
 }
 
+// A third grasp point (a body contact: the torso frame) with n_hold = 2: the hands stay held
+// together (zero relative acceleration) and the QP has one hold pair (6 rows) instead of the
+// spec's two (n_hold = -1: all points). n_hold > n_grasp is refused.
+TEST(WbcHold, NHoldTiesOnlyTheFirstGraspPoints) {
+  int eq_rows[2] = {0, 0};
+  for (int n_hold : {2, -1}) {
+    auto s = test_settings();
+    s.n_grasp = 3;
+    s.grasp_frame[2] = kTorso;
+    s.n_hold = n_hold;
+    Rig rig(s);
+    rig.ref.grasp[2].R = rig.data.oRf[kTorso];
+    rig.ref.grasp[2].p = rig.data.opf[kTorso];
+    ASSERT_EQ(rig.wbc->set_state(WbcState::kHoldDoubleSupport), Status::kOk);
+    double body_rel = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      const auto prev = rig.wbc->output();
+      rig.ref.com.x() += 0.1 * 0.005;
+      rig.ref.com_vel.x() = 0.1;
+      const auto& out = rig.wbc->update(rig.ref);
+      ASSERT_EQ(out.status, WbcStatus::kOk);
+      const Eigen::Matrix<double, 6, 1> hands = frame_acc(rig.model, prev, out, kRightHand) - frame_acc(rig.model, prev, out, kLeftHand);
+      EXPECT_LT(hands.cwiseAbs().maxCoeff(), 1e-9) << n_hold;
+      const Eigen::Matrix<double, 6, 1> body = frame_acc(rig.model, prev, out, kLeftHand) - frame_acc(rig.model, prev, out, kTorso);
+      body_rel = std::fmax(body_rel, body.cwiseAbs().maxCoeff());
+    }
+    if (n_hold == -1) EXPECT_LT(body_rel, 1e-9);  // all three held
+    eq_rows[n_hold == 2 ? 0 : 1] = rig.wbc->problem().neq;
+  }
+  EXPECT_EQ(eq_rows[1] - eq_rows[0], 6);  // one hold pair fewer
+  TestModel model;
+  ASSERT_EQ(build(model), Status::kOk);
+  TestData d;
+  const auto q0 = standing(model, d);
+  auto ctl = std::make_unique<Controller>();
+  auto s = test_settings();
+  s.n_hold = 3;  // more than n_grasp (2)
+  EXPECT_EQ(ctl->configure(model, s, q0), Status::kInvalidInput);
+}
+
 TEST(WbcSqueeze, GuardedMoveStopsEachHandAtContact) {
   Rig rig;
   ASSERT_EQ(rig.wbc->set_state(WbcState::kSqueeze), Status::kOk);
