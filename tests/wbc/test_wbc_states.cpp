@@ -130,7 +130,9 @@ TEST(WbcHold, NHoldTiesOnlyTheFirstGraspPoints) {
       const Eigen::Matrix<double, 6, 1> body = frame_acc(rig.model, prev, out, kLeftHand) - frame_acc(rig.model, prev, out, kTorso);
       body_rel = std::fmax(body_rel, body.cwiseAbs().maxCoeff());
     }
-    if (n_hold == -1) EXPECT_LT(body_rel, 1e-9);  // all three held
+    if (n_hold == -1) {
+      EXPECT_LT(body_rel, 1e-9);  // all three held
+    }
     eq_rows[n_hold == 2 ? 0 : 1] = rig.wbc->problem().neq;
   }
   EXPECT_EQ(eq_rows[1] - eq_rows[0], 6);  // one hold pair fewer
