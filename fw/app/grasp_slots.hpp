@@ -7,8 +7,8 @@
 // tasks like a hand (eq. 46-50), the guarded squeeze cannot latch it (no measured force), so it
 // moves to its contact set point; the squeeze's force criterion is the wrists' (fw/fsm).
 //
-// Cases the firmware carries with a body frame: pipe_front (chest, both hands or the right one)
-// and pipe_shoulder (right shoulder, hands under the beam). pipe_side is refused (refusal()).
+// Cases the firmware carries with a body frame: pipe_front (chest, both hands or the right one),
+// shown end to end in SIL. pipe_shoulder and pipe_side are refused (refusal() says why).
 #include <cstdint>
 
 #include "fw/core/status.hpp"
@@ -54,6 +54,9 @@ constexpr const char* refusal(const fsm::CarryTask& t) {
   int n = 0;
   const fsm::BodyFrame f = body_frame_of(t, &n);
   if (n > 1) return "more than one body frame in one grasp (the controller has one body slot)";
+  if (f == fsm::BodyFrame::kRightShoulder)
+    return "pipe_shoulder: no reaching posture under the beam yet (raising the right arm to it makes the "
+           "upper arm intersect the beam resting on the shoulder)";
   if (f == fsm::BodyFrame::kRightUpperArm)
     return "pipe_side: the upper-arm clamp (a pipe pressed from above against the right hand) has no "
            "reaching posture on the firmware robot yet";

@@ -92,19 +92,20 @@ TEST(AppCarryStage, SettingsRefusePipeSideAndBadMissions) {
     s.task = fsm::default_task(id);
     EXPECT_EQ(s.validate(), Status::kOk) << fsm::to_string(id);
   }
-  // Body grasps with a chest or shoulder frame are carried; the upper-arm clamp is refused, with a reason.
-  for (fsm::CaseId id : {fsm::CaseId::kPipeShoulder, fsm::CaseId::kPipeFront}) {
-    for (fsm::HandVariant v : {fsm::HandVariant::kTwoHanded, fsm::HandVariant::kOneHanded}) {
-      s.task = fsm::default_task(id);
-      s.task.variant = v;
-      EXPECT_EQ(s.validate(), Status::kOk) << fsm::to_string(id) << " " << fsm::to_string(v);
-      EXPECT_EQ(refusal(s.task), nullptr);
-    }
+  // The front wrap (chest frame) is carried; the shoulder and upper-arm cases are refused, each
+  // with a reason naming it.
+  for (fsm::HandVariant v : {fsm::HandVariant::kTwoHanded, fsm::HandVariant::kOneHanded}) {
+    s.task = fsm::default_task(fsm::CaseId::kPipeFront);
+    s.task.variant = v;
+    EXPECT_EQ(s.validate(), Status::kOk) << fsm::to_string(v);
+    EXPECT_EQ(refusal(s.task), nullptr);
   }
-  s.task = fsm::default_task(fsm::CaseId::kPipeSide);
-  EXPECT_EQ(s.validate(), Status::kInvalidInput);
-  ASSERT_NE(refusal(s.task), nullptr);
-  EXPECT_NE(std::string(refusal(s.task)).find("pipe_side"), std::string::npos);
+  for (fsm::CaseId id : {fsm::CaseId::kPipeShoulder, fsm::CaseId::kPipeSide}) {
+    s.task = fsm::default_task(id);
+    EXPECT_EQ(s.validate(), Status::kInvalidInput);
+    ASSERT_NE(refusal(s.task), nullptr);
+    EXPECT_NE(std::string(refusal(s.task)).find(fsm::to_string(id)), std::string::npos);
+  }
   s.task = fsm::default_task(fsm::CaseId::kTable);
   s.carry_distance = -1.0;
   EXPECT_EQ(s.validate(), Status::kOutOfRange);
@@ -172,8 +173,7 @@ TEST(AppCarryStage, BodyFramesBecomeTheControllersThirdGraspPoint) {
   const Expect cases[] = {{fsm::CaseId::kTable, nullptr, nullptr},
                           {fsm::CaseId::kStretcher, nullptr, nullptr},
                           {fsm::CaseId::kBucket, nullptr, nullptr},
-                          {fsm::CaseId::kPipeFront, "Chest", "WAIST_R_S"},
-                          {fsm::CaseId::kPipeShoulder, "RightShoulder", "R_SHOULDER_P_S"}};
+                          {fsm::CaseId::kPipeFront, "Chest", "WAIST_R_S"}};
   for (const Expect& e : cases) {
     SCOPED_TRACE(fsm::to_string(e.id));
     wbc::WbcSettings<double> w;
@@ -196,6 +196,7 @@ TEST(AppCarryStage, BodyFramesBecomeTheControllersThirdGraspPoint) {
   wbc::WbcSettings<double> w;
   ASSERT_EQ(wbc::robot_default_settings(w), Status::kOk);
   EXPECT_EQ(assign_grasp_slots(fsm::default_task(fsm::CaseId::kPipeSide), w), Status::kInvalidInput);
+  EXPECT_EQ(assign_grasp_slots(fsm::default_task(fsm::CaseId::kPipeShoulder), w), Status::kInvalidInput);
 }
 
 // The front wrap through the stage: the object seen where the case's stance is the robot's own,
