@@ -2,8 +2,9 @@
 // stream of commands as the bridge would take them off DDS, each field from raw bytes (doubles
 // from their bit patterns: NaN, inf, subnormals), each with a clock step. Properties, checked on
 // every command (a violation aborts):
-//  - an accepted command's record holds finite velocities within the limits, a known kind, and
-//    (not abort) a sequence above every earlier accepted one;
+//  - an accepted command's record holds finite velocities within the limits, a known parameter
+//    with a finite value in its range, a known kind, and (not abort) a sequence above every
+//    earlier accepted one;
 //  - a refused command has a reason and leaves the validator's sequence where it was;
 //  - an abort is never refused (a safety stop).
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <cstring>
 
 #include "cocarry.h"
+#include "fw/app/parameters.hpp"
 #include "fw/comm/command_check.hpp"
 
 using namespace cocarry;
@@ -49,6 +51,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     c.vy = in.take<double>();
     c.yaw_rate = in.take<double>();
     c.role = in.take<std::uint8_t>();
+    c.param = in.take<std::uint8_t>();
+    c.value = in.take<double>();
     now += static_cast<std::int64_t>(in.take<std::uint32_t>());  // up to 4.3 s per step
     const std::uint64_t before = check.last_sequence();
     const comm::CheckResult r = check.check(c, now);
@@ -66,6 +70,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           std::abs(m.yaw_rate) > limits.max_yaw_rate) {
         std::abort();
       }
+    }
+    if (rec.kind == app::CommandKind::kParam) {  // the parameter table's range, read here directly
+      if (!app::valid_param(c.param)) std::abort();
+      const app::ParamSpec& p = app::param_spec(rec.param);
+      if (!std::isfinite(rec.value) || rec.value < p.min || rec.value > p.max || rec.value != c.value) std::abort();
     }
     if (rec.kind != app::CommandKind::kAbort && (rec.sequence <= before || check.last_sequence() != rec.sequence)) {
       std::abort();

@@ -112,6 +112,16 @@ TEST(SimCarry, StretcherFollowerWalksGraspsLiftsFollowsPlacesReleases) {
   EXPECT_NEAR(s.carry.force_mean, half_weight, half_weight / 3.0);
 }
 
+TEST(SimCarry, PipeFrontLeaderHugsLiftsCarriesPlacesReleases) {
+  // The front wrap (body grasp): the chest (the WBC's third grasp point, no force sensor, not
+  // held to the hands) on the beam's near face, the forearms under it, the palms under its far
+  // edge; the squeeze ends on the wrists' normal force. The robot leads; the beam is carried
+  // across its length, the partner follows at its other end.
+  Scenario sc;
+  const RunSummary s = run_file("carry_pipe_front.yaml", &sc);
+  expect_complete_carry(s, sc, 2.0, 0.025);  // half the case's 0.05 m lift
+}
+
 // Perturbed variants (sim/scenarios/*_heavy, *_pause, *_fast: overlays of the passing cases) must
 // pass the same checks as their base: a heavier object, another pause, a faster pace. Minutes of
 // simulation: CTest entry test_sim_carry_variants, label long.

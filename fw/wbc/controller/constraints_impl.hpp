@@ -73,7 +73,8 @@ void WholeBodyController<S, NB, NF>::build_constraints(const SubtaskConfig& cfg)
   }
   // Grasp hold (Sect. 4.3.5): p''_gr,i - p''_gr,i+1 = 0 for the n - 1 consecutive pairs.
   if (cfg.hold) {
-    for (int i = 0; i + 1 < settings_.n_grasp; ++i) {
+    const int held = settings_.n_hold < 0 ? settings_.n_grasp : settings_.n_hold;
+    for (int i = 0; i + 1 < held; ++i) {
       const int a = kSlotGrasp0 + i, b = kSlotGrasp0 + i + 1;
       Vec6 rel;
       rel.noalias() = (J_[a].leftCols(nv_) - J_[b].leftCols(nv_)).lazyProduct(v_.head(nv_));

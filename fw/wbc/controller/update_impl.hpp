@@ -32,7 +32,8 @@ const typename WholeBodyController<S, NB, NF>::Output& WholeBodyController<S, NB
     if (!cfg.contact[foot]) continue;
     for (int k = 0; k < 6; ++k) neq += static_cast<int>((settings_.contact_mask[foot] >> k) & 1u);
   }
-  if (cfg.hold && settings_.n_grasp > 1) neq += 6 * (settings_.n_grasp - 1);
+  const int held = settings_.n_hold < 0 ? settings_.n_grasp : settings_.n_hold;
+  if (cfg.hold && held > 1) neq += 6 * (held - 1);
   const int nineq = settings_.torque_limits ? nj_ : 0;
   qp_.resize(nv_ + n_lambda_, neq, nineq);  // within the fixed capacity: never allocates
   build_objective(ref, cfg);
