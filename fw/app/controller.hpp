@@ -24,7 +24,6 @@
 #include "fw/app/carry_stage.hpp"
 #include "fw/app/command.hpp"
 #include "fw/app/joint_health.hpp"
-#include "fw/app/median3.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/app/parameters.hpp"
 #include "fw/app/sensor_input.hpp"
@@ -223,7 +222,6 @@ class Controller {
   Status read_status_ = Status::kNotReady;
   InputFaults faults_{};
   JointHealth joint_health_{};
-  Median3 wrist_median_[2][2];  ///< [wrist][force, torque]
   estim::RobotSensors<S> sensors_{};
   wpg::WpgReference<S> ref_{};
   wpg::WpgStatus plan_status_ = wpg::WpgStatus::kNotReady;

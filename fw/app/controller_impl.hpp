@@ -75,11 +75,6 @@ Status Controller<Board, S>::read(const exec::FrameContext& ctx) {
   apply_commands();  // the start of the tick: commands act on this tick's stages
   read_status_ = board_->read(frame_);
   faults_ = to_robot_sensors(frame_, sensors_);
-  for (int i = 0; i < 2; ++i) {  // a one-frame spike on a wrist reaches no consumer (median3.hpp)
-    auto& w = sensors_.wrist[i];
-    w.force = wrist_median_[i][0].update(w.force.template cast<double>()).template cast<S>();
-    w.torque = wrist_median_[i][1].update(w.torque.template cast<double>()).template cast<S>();
-  }
   joint_health_.update(frame_, frame_.n_joints < kNj ? frame_.n_joints : kNj);
   if (phase_ == Phase::kStartup && faults_.joints == 0 && frame_.n_joints == kNj) {
     for (int j = 0; j < kNj; ++j) q_start_(j) = static_cast<S>(frame_.joints[j].q);

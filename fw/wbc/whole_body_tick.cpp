@@ -107,7 +107,11 @@ void WholeBodyTick<S>::build_references(const wpg::WpgReference<S>& ref, const e
   }
   for (int i = 0; i < kMaxGraspPoints; ++i) {
     wref_.grasp[i] = manip.grasp[i];
-    wref_.grasp_force[i] = i < 2 ? est.hand_force[i] : S(0);
+    // The guarded move (eq. 47) stops on this force: one frame's spike (an impact, a wrong but
+    // valid sample: the fault campaign's +/-500 N for 5 ms) latched it with the hand short of its
+    // handle. Only this consumer is filtered: the follower's impedance and the WPG take the raw
+    // wrench (a 5 ms lag there destabilised follow_partner's stiff partner loop).
+    wref_.grasp_force[i] = i < 2 ? grasp_force_filter_[i].update(est.hand_force[i]) : S(0);
     wref_.grasp_external_force[i] = i < 2 ? est.hand_force_world[i] : Vec3::Zero();
   }
   wref_.object = manip.object;

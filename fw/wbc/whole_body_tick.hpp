@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include "fw/core/median3.hpp"
 #include "fw/core/status.hpp"
 #include "fw/estim/robot_state_estimator.hpp"
 #include "fw/wbc/robot_wbc.hpp"
@@ -132,6 +133,7 @@ class WholeBodyTick {
                         const ManipulationReference<S>& manip, const StabilizerOutput<S>& st);
 
   const ModelT* model_ = nullptr;
+  core::Median3<S> grasp_force_filter_[2];  ///< the guarded move's force magnitude per hand
   TickSettings<S> settings_{};
   bool configured_ = false;
   WbcState fsm_state_ = WbcState::kDoubleSupport;

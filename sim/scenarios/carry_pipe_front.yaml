@@ -8,6 +8,7 @@
 # (across its length) at 0.1 m/s, places it back on the bench and releases it. Chest and arms
 # touch the beam (body-contact links): the forearms cradle it, the chest stops it.
 name: carry_pipe_front
+description: "Carrying FSM, pipe in front (body grasp, front wrap): chest and forearms hold a beam, the robot leads 2 m, places, releases"
 duration: 60.0
 controller:
   kind: firmware

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "fw/app/joint_health.hpp"
-#include "fw/app/median3.hpp"
+#include "fw/core/median3.hpp"
 #include "fw/app/mode.hpp"
 #include "fw/app/sensor_input.hpp"
 #include "fw/app/servo_gains.hpp"
@@ -119,28 +119,28 @@ TEST(AppJointHealth, LostAfterItsTimeOrAtOnceOnAnAlarm) {
   EXPECT_TRUE(e.ok());
 }
 
-// The guards' wrist-force filter: a one-frame spike of either sign vanishes, a step passes one
-// frame late, each component on its own, a non-finite sample passes through and restarts it.
+// The guarded move's force filter (core::Median3, fw/wbc/whole_body_tick.cpp): a one-frame spike
+// of either sign vanishes, a step passes one frame late, a non-finite sample passes through and
+// restarts it.
 TEST(AppMedian3, RemovesOneFrameSpikesAndDelaysStepsByOneFrame) {
-  Median3 m;
-  const Eigen::Vector3d base(1.0, -2.0, 30.0);
+  core::Median3<double> m;
+  const double base = 30.0;
   EXPECT_EQ(m.update(base), base);  // start: the sample itself
   m.update(base);
   for (double spike : {500.0, -500.0}) {
-    EXPECT_EQ(m.update(base + Eigen::Vector3d(0, 0, spike)), base);  // the spike frame
-    EXPECT_EQ(m.update(base), base);                                 // and after it
+    EXPECT_EQ(m.update(base + spike), base);  // the spike frame
+    EXPECT_EQ(m.update(base), base);          // and after it
     m.update(base);
   }
-  const Eigen::Vector3d step = base + Eigen::Vector3d(40.0, 0.0, -25.0);
+  const double step = base - 25.0;
   EXPECT_EQ(m.update(step), base);  // one frame late
   EXPECT_EQ(m.update(step), step);
-  // Components are independent: x rises while z falls.
-  m.update(Eigen::Vector3d(3, 0, 1));
-  m.update(Eigen::Vector3d(1, 0, 3));
-  EXPECT_EQ(m.update(Eigen::Vector3d(2, 0, 2)), Eigen::Vector3d(2, 0, 2));
-  const Eigen::Vector3d bad(std::nan(""), 0, 0);
-  EXPECT_TRUE(std::isnan(m.update(bad)(0)));
+  EXPECT_TRUE(std::isnan(m.update(std::nan(""))));
   EXPECT_EQ(m.update(base), base);  // restarted: no pre-gap value mixes in
+  core::Median3<float> f;  // the float instance of the firmware
+  f.update(1.0f);
+  f.update(1.0f);
+  EXPECT_EQ(f.update(900.0f), 1.0f);
 }
 
 TEST(AppMode, RequestsAreValidated) {

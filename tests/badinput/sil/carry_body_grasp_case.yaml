@@ -1,4 +1,4 @@
-# a body-grasp case: the model has no shoulder or chest frame to hold it with
+# a body-grasp case the firmware refuses, with its reason (no reaching posture for the shoulder)
 name: bad
 duration: 2.0
 controller:
