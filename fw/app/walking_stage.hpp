@@ -64,13 +64,7 @@ class WalkingStage {
   wpg::WpgStatus retune(const wpg::Settings<S>& s) {
     const wpg::WpgStatus st = wpg_.retune(s);
     if (st != wpg::WpgStatus::kOk) return st;
-    for (int a = 0; a < 2; ++a) {
-      base_.imp_mass[a] = s.imp_mass[a];
-      base_.imp_damping[a] = s.imp_damping[a];
-      base_.imp_stiffness[a] = s.imp_stiffness[a];
-    }
-    base_.margin_x = s.margin_x;
-    base_.margin_y = s.margin_y;
+    wpg::copy_tunables(base_, s);
     return st;
   }
 

@@ -167,13 +167,7 @@ WpgStatus Wpg<S, kMaxN>::set_mode_weights(Mode mode, const ModeWeights<S>& w) {
 template <typename S, int kMaxN>
 WpgStatus Wpg<S, kMaxN>::retune(const Settings<S>& from) {
   Settings<S> s = st_;
-  for (int a = 0; a < 2; ++a) {
-    s.imp_mass[a] = from.imp_mass[a];
-    s.imp_damping[a] = from.imp_damping[a];
-    s.imp_stiffness[a] = from.imp_stiffness[a];
-  }
-  s.margin_x = from.margin_x;
-  s.margin_y = from.margin_y;
+  copy_tunables(s, from);
   if (!s.validate()) return WpgStatus::kInvalidSettings;
   st_ = s;
   invalidate_slots();

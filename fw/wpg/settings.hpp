@@ -182,4 +182,17 @@ struct Settings {
   }
 };
 
+/// The run-time tunables of `from` (the follower impedance of eq. 17-19, the ZMP margins of
+/// eq. 13) copied into `to`: what Wpg::retune() changes; everything else of `to` stays.
+template <typename S>
+void copy_tunables(Settings<S>& to, const Settings<S>& from) {
+  for (int a = 0; a < 2; ++a) {
+    to.imp_mass[a] = from.imp_mass[a];
+    to.imp_damping[a] = from.imp_damping[a];
+    to.imp_stiffness[a] = from.imp_stiffness[a];
+  }
+  to.margin_x = from.margin_x;
+  to.margin_y = from.margin_y;
+}
+
 }  // namespace cocarry::wpg

@@ -11,27 +11,15 @@
 #include <gtest/gtest.h>
 
 #include "tests/comm/dds_test_env.hpp"
+#include "tests/comm/shell_run.hpp"
 
 extern char** environ;
 
 namespace {
 
-struct CtlRun {
-  int rc = -1;
-  std::string out;
-};
+using CtlRun = cocarry::testing::ShellRun;
 
-CtlRun ctl(const std::string& args) {
-  CtlRun r;
-  const std::string cmd = std::string(COCARRY_CTL) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) r.out += buf;
-  const int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+CtlRun ctl(const std::string& args) { return cocarry::testing::shell_run(std::string(COCARRY_CTL) + " " + args); }
 
 class CommCtl : public ::testing::Test {
  protected:

@@ -14,26 +14,15 @@
 #include <gtest/gtest.h>
 
 #include "tests/comm/dds_test_env.hpp"
+#include "tests/comm/shell_run.hpp"
 
 extern char** environ;
 
 namespace {
 
-struct Proc {
-  int rc = -1;
-  std::string out;
-};
+using Proc = cocarry::testing::ShellRun;
 
-Proc shell(const std::string& cmd) {
-  Proc r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) r.out += buf;
-  const int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+Proc shell(const std::string& cmd) { return cocarry::testing::shell_run(cmd); }
 
 std::string tmp_dir() {
   char t[] = "/tmp/cocarry-pki-XXXXXX";
