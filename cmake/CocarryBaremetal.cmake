@@ -8,6 +8,9 @@ if(COCARRY_TARGET STREQUAL "bare-metal" AND EXISTS ${PROJECT_SOURCE_DIR}/toolcha
   # The board file's firmware configuration (read by the toolchain file) for every target; a
   # compile definition, not a CMAKE_CXX_FLAGS_INIT entry, so an existing build folder follows it.
   add_compile_definitions(COCARRY_WPG_PHASE_WORKSPACES=${COCARRY_BOARD_WPG_SLOTS})
+  if(DEFINED COCARRY_BOARD_TELEMETRY_RECORDS)  # else the firmware's default (fw/app/telemetry.hpp)
+    add_compile_definitions(COCARRY_TELEMETRY_RECORDS=${COCARRY_BOARD_TELEMETRY_RECORDS})
+  endif()
   add_subdirectory(${PROJECT_SOURCE_DIR}/toolchain/baremetal ${PROJECT_BINARY_DIR}/baremetal)
   cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL cocarry_link_baremetal_image)
 endif()

@@ -14,5 +14,8 @@ set(COCARRY_BOARD_STACK_SIZE 0x00010000)  # 64 KiB
 # WPG solver slots (fw/wpg/config.hpp kPhaseWorkspaces): 1 slot of ~0.6 MB fits in 2 MiB with the
 # rest of the controller, 2 do not.
 set(COCARRY_BOARD_WPG_SLOTS 1)
+# Telemetry ring records (fw/app/telemetry.hpp, a power of two): 64 = 0.32 s of 5 ms ticks for the
+# board's link to drain; the host's 256 would leave 3 % of RAM free.
+set(COCARRY_BOARD_TELEMETRY_RECORDS 64)
 # Platform code linked into the image: here a loopback stand-in for the robot's iob library.
 set(COCARRY_BOARD_SOURCES ${CMAKE_CURRENT_LIST_DIR}/iob_loopback.cpp)

@@ -97,7 +97,13 @@ struct TelemetryRecord {
   double params[kParamCount] = {};
 };
 
-inline constexpr std::uint32_t kTelemetryCapacity = 256;  ///< 1.28 s of ticks
+/// Records the ring holds: 256 = 1.28 s of 5 ms ticks for the DDS bridge's drain. A board with
+/// less RAM sets COCARRY_TELEMETRY_RECORDS for the whole build (a power of two; docs/board.md:
+/// 64 on the 2 MiB Cortex-R5 board, whose drain is its own link).
+#ifndef COCARRY_TELEMETRY_RECORDS
+#define COCARRY_TELEMETRY_RECORDS 256
+#endif
+inline constexpr std::uint32_t kTelemetryCapacity = COCARRY_TELEMETRY_RECORDS;
 using TelemetryRing = core::SpscRing<TelemetryRecord, kTelemetryCapacity>;
 
 }  // namespace cocarry::app

@@ -51,6 +51,23 @@ std::vector<std::vector<double>> read_csv(const std::string& path) {
   return rows;
 }
 
+/// Compares two telemetry CSVs row by row and cell by cell (kTolerance): the in-process run `a`
+/// and the two-process run `b` must both have `rows` rows; the largest difference goes to worst.
+void expect_same_telemetry(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b,
+                           std::size_t rows, double& worst) {
+  worst = 0;
+  ASSERT_EQ(a.size(), rows);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size()) << "tick " << i;
+    for (std::size_t c = 0; c < a[i].size(); ++c) {
+      const double d = std::abs(a[i][c] - b[i][c]);
+      worst = std::max(worst, d);
+      ASSERT_LE(d, kTolerance) << "tick " << i << " column " << c;
+    }
+  }
+}
+
 struct Reference {
   sil::LockstepLink link;
   std::unique_ptr<silrun::StandingPlant> plant;
@@ -177,17 +194,8 @@ TEST(CommSilDds, TwoProcessRunMatchesTheInProcessRun) {
 
   // 3. Compare.
   const auto a = read_csv(ref_csv), b = read_csv(dds_csv);
-  ASSERT_EQ(a.size(), static_cast<std::size_t>(kTicks));
-  ASSERT_EQ(b.size(), a.size());
   double worst = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].size(), b[i].size()) << "tick " << i;
-    for (std::size_t c = 0; c < a[i].size(); ++c) {
-      const double d = std::abs(a[i][c] - b[i][c]);
-      worst = std::max(worst, d);
-      ASSERT_LE(d, kTolerance) << "tick " << i << " column " << c;
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_same_telemetry(a, b, static_cast<std::size_t>(kTicks), worst));
   EXPECT_EQ(a.back()[1], static_cast<double>(app::Phase::kActive));
   std::ifstream pj(plant_out);
   const std::string plant_json((std::istreambuf_iterator<char>(pj)), std::istreambuf_iterator<char>());
@@ -252,17 +260,8 @@ TEST(CommSilDds, AScenarioRunsInTwoProcessesAsInOne) {
   ASSERT_EQ(rc_fw, 0) << slurp(dir + "/sc_fw.json");
   ASSERT_EQ(rc_plant, 0) << slurp(dir + "/sc_plant.json");
   const auto a = read_csv(ref_csv), b = read_csv(dds_csv);
-  ASSERT_EQ(a.size(), static_cast<std::size_t>(kScenarioTicks));
-  ASSERT_EQ(b.size(), a.size());
   double worst = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].size(), b[i].size()) << "tick " << i;
-    for (std::size_t c = 0; c < a[i].size(); ++c) {
-      const double d = std::abs(a[i][c] - b[i][c]);
-      worst = std::max(worst, d);
-      ASSERT_LE(d, kTolerance) << "tick " << i << " column " << c;
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_same_telemetry(a, b, static_cast<std::size_t>(kScenarioTicks), worst));
   const std::string plant_json = slurp(dir + "/sc_plant.json");
   double cx = 0, cy = 0, cz = 0, ox = 0, oy = 0, oz = 0;
   ASSERT_EQ(std::sscanf(json_value(plant_json, "com").c_str(), "[%lf, %lf, %lf", &cx, &cy, &cz), 3) << plant_json;
@@ -320,17 +319,8 @@ TEST(CommSilDds, ACarryingFsmScenarioRunsInTwoProcessesUpToTheLift) {
   ASSERT_EQ(rc_fw, 0) << slurp(dir + "/fsm_fw.json");
   ASSERT_EQ(rc_plant, 0) << slurp(dir + "/fsm_plant.json");
   const auto a = read_csv(ref_csv), b = read_csv(dds_csv);
-  ASSERT_EQ(a.size(), static_cast<std::size_t>(ticks));
-  ASSERT_EQ(b.size(), a.size());
   double worst = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].size(), b[i].size()) << "tick " << i;
-    for (std::size_t c = 0; c < a[i].size(); ++c) {
-      const double d = std::abs(a[i][c] - b[i][c]);
-      worst = std::max(worst, d);
-      ASSERT_LE(d, kTolerance) << "tick " << i << " column " << c;
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_same_telemetry(a, b, static_cast<std::size_t>(ticks), worst));
   EXPECT_EQ(b.back()[9], static_cast<double>(fsm::State::kLift));  // fsm_state column
   EXPECT_EQ(b.back()[10], static_cast<double>(app::kGripRight | app::kGripLeft));
   const std::string plant_json = slurp(dir + "/fsm_plant.json");
