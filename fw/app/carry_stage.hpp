@@ -64,6 +64,12 @@ struct CarrySettings {
   /// swung the held arms to track the CoM (hands bouncing 5 cm per step, then a fall). Raising the
   /// posture weight of every joint instead made the unloaded walk fall (legs against the swing).
   double carry_arm_posture_weight = 100.0;
+  /// [m] the CoM is lowered by this much once the task started, whenever the robot neither
+  /// manipulates nor holds (walking to the object, idle after the release; 0: the WPG's c_z): a
+  /// body frame that takes the object from below (pipe_shoulder) walks in under it with the
+  /// reserve its legs need to lift it, as a person ducks under a beam and straightens up to
+  /// shoulder it, and stays low under it once it is placed (fw/app controller free_com_height()).
+  double approach_crouch = 0.0;
   Status validate() const {
     if (!enabled) return Status::kOk;
     if (!ok(fsm.validate()) || !ok(task.validate())) return Status::kInvalidInput;
@@ -73,6 +79,7 @@ struct CarrySettings {
     if (carry_distance < 0.0 || carry_distance > 100.0) return Status::kOutOfRange;
     if (!std::isfinite(carry_arm_posture_weight) || carry_arm_posture_weight < 0.0 || carry_arm_posture_weight > 1e4)
       return Status::kOutOfRange;
+    if (!std::isfinite(approach_crouch) || approach_crouch < 0.0 || approach_crouch > 0.15) return Status::kOutOfRange;
     if (refusal(task) != nullptr) return Status::kInvalidInput;  // grasp_slots.hpp says why
     return Status::kOk;
   }
@@ -132,6 +139,7 @@ class CarryStage {
     body_ = body_frame_of(s.task);
     body_frame_ = body_frame;
     if ((body_ != fsm::BodyFrame::kCount) != (body_frame_ >= 0)) return Status::kInvalidInput;
+    body_anchor_ = body_frame_ >= 0 && fsm::hand_count(fsm::carry_case(s.task.case_id), s.task.variant) == 0;
     // Feet heading of q0 = 0 by construction (robot_standing_configuration).
     for (int i = 0; i < kHands; ++i) {
       const Mat3 R = d.oRf[frame_[i]];
@@ -161,6 +169,7 @@ class CarryStage {
     clear_requests();
     mission_stop_ = false;
     carry_started_ = false;
+    started_ = false;
     rel_valid_ = false;
     perceived_ = PerceivedObject{};
     enabled_ = true;
@@ -168,6 +177,8 @@ class CarryStage {
   }
 
   bool enabled() const { return enabled_; }
+  /// The FSM has left its first idle (the start request was acted on).
+  bool started() const { return started_; }
   const fsm::Fsm& fsm() const { return fsm_; }
   const fsm::FsmOutput& output() const { return fsm_.output(); }
   const fsm::FsmInputs& inputs() const { return in_; }
@@ -258,7 +269,7 @@ class CarryStage {
     const fsm::FsmOutput& o = fsm_.output();
     const wbc::WbcState w = wbc_state();
     if (w == wbc::WbcState::kHoldLift || w == wbc::WbcState::kHoldPlace) {
-      return static_cast<double>(manip.object.p.z()) - hand_p_[0].z();
+      return static_cast<double>(manip.object.p.z()) - anchor_p().z();
     }
     if (w != wbc::WbcState::kPregrasp && w != wbc::WbcState::kSqueeze && w != wbc::WbcState::kRelease) return 0.0;
     double e = 0.0;
@@ -303,16 +314,17 @@ class CarryStage {
       manip.grasp[kBodySlot].p = body_p_.template cast<S>();
       manip.grasp[kBodySlot].R = body_R_.template cast<S>();
     }
-    // Object frame o of the WBC = the anchor grasp frame (slot 0, robot_default_settings): its
-    // set point is where the anchor is when the object is at the FSM's o_des.
+    // Object frame o of the WBC = the anchor grasp frame (slot 0, or the body slot of a grasp
+    // without hands: assign_grasp_slots()): its set point is where the anchor is when the object
+    // is at the FSM's o_des.
     if (o.object_target_valid && rel_valid_) {
       const Eigen::Isometry3d O = pose_of(o.object_target);
       const Eigen::Isometry3d H = O * rel_.inverse();
       manip.object.p = H.translation().template cast<S>();
       manip.object.R = H.linear().template cast<S>();
     } else {
-      manip.object.p = hand_p_[0].template cast<S>();
-      manip.object.R = hand_R_[0].template cast<S>();
+      manip.object.p = anchor_p().template cast<S>();
+      manip.object.R = anchor_R().template cast<S>();
     }
   }
 
@@ -384,6 +396,10 @@ class CarryStage {
     return T;
   }
   void clear_requests() { start_ = place_ = reset_ = role_edge_ = false; }
+  // The WBC's object anchor (assign_grasp_slots()): the right hand, or the body frame of a grasp
+  // without hands.
+  const Eigen::Vector3d& anchor_p() const { return body_anchor_ ? body_p_ : hand_p_[0]; }
+  const Eigen::Matrix3d& anchor_R() const { return body_anchor_ ? body_R_ : hand_R_[0]; }
 
   void fill_inputs(std::uint64_t tick, const ModelT& m, DataT& d, const ConfigVector& q_model,
                    const wpg::WpgReference<S>& ref, const estim::RobotStateEstimate<S>& est, bool qp_ok,
@@ -427,10 +443,10 @@ class CarryStage {
       in.frame_position[static_cast<int>(body_)] = body_p_;
     }
     Eigen::Isometry3d H = Eigen::Isometry3d::Identity();
-    H.linear() = hand_R_[0];
-    H.translation() = hand_p_[0];
+    H.linear() = anchor_R();
+    H.translation() = anchor_p();
     if (holding(state) && rel_valid_) {
-      // Held: the object moves with the anchor hand.
+      // Held: the object moves with the anchor.
       const Eigen::Isometry3d O = H * rel_;
       in.object.position = O.translation();
       in.object.orientation = Eigen::Quaterniond(O.linear()).normalized();
@@ -439,7 +455,7 @@ class CarryStage {
       in.object_valid = perceived_.valid;
       if (perceived_.valid) {
         in.object = to_world(perceived_, in.stance);
-        // The anchor hand -> object transform, latched on the last tick before the hold.
+        // The anchor -> object transform, latched on the last tick before the hold.
         rel_ = H.inverse() * pose_of(in.object);
         rel_valid_ = true;
       }
@@ -447,7 +463,10 @@ class CarryStage {
   }
 
   void after_step(const fsm::FsmOutput& o) {
-    if (o.state != fsm::State::kIdle) start_ = false;
+    if (o.state != fsm::State::kIdle) {
+      start_ = false;
+      started_ = true;
+    }
     if (o.state == fsm::State::kPlace) place_ = false;
     if (o.state != fsm::State::kSafeStop && o.state != fsm::State::kSafeHold) reset_ = false;
     // Mission: stop and place once the object travelled carry_distance in the carry.
@@ -487,15 +506,17 @@ class CarryStage {
   Eigen::Matrix3d hand_R_[kHands] = {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   fsm::BodyFrame body_ = fsm::BodyFrame::kCount;  ///< the case's body frame (kCount: none)
   int body_frame_ = -1;                           ///< its model frame (WBC grasp point 2)
+  bool body_anchor_ = false;                      ///< the body frame is the object anchor (no hand)
   Eigen::Vector3d body_p_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d body_R_ = Eigen::Matrix3d::Identity();
   PerceivedObject perceived_{};
-  Eigen::Isometry3d rel_ = Eigen::Isometry3d::Identity();  ///< anchor hand -> object O
+  Eigen::Isometry3d rel_ = Eigen::Isometry3d::Identity();  ///< anchor -> object O
   bool rel_valid_ = false;
   bool start_ = false, place_ = false, reset_ = false, role_edge_ = false;
   fsm::Role role_ = fsm::Role::kFollower;
   bool mission_stop_ = false;
   bool carry_started_ = false;
+  bool started_ = false;
   Eigen::Vector3d carry_origin_ = Eigen::Vector3d::Zero();
   std::uint8_t grip_ = 0, last_grip_ = 0;
   int arm_[kArmJoints] = {};

@@ -246,8 +246,12 @@ void Controller<Board, S>::free_com_height() {
   } else if (holding) {
     ref_.com_vel.z() = S(0);  // carrying: the height the lift left (the held hands keep theirs)
   } else {
+    // Not manipulating, not holding, once the task started (walking to the object, idle after the
+    // release, safe stop): the WPG's c_z lowered by approach_crouch (0 by default): a grasp from
+    // below walks in under the object and stays low under it once it is placed.
+    const S target = carry_.started() ? -static_cast<S>(carry_.settings().approach_crouch) : S(0);
     const S step = kComHeightRate * settings_.tick.wbc.dt;
-    const S d = std::clamp(-com_z_offset_, -step, step);
+    const S d = std::clamp(target - com_z_offset_, -step, step);
     com_z_offset_ += d;
     ref_.com_vel.z() = d / settings_.tick.wbc.dt;
   }

@@ -7,8 +7,10 @@
 // tasks like a hand (eq. 46-50), the guarded squeeze cannot latch it (no measured force), so it
 // moves to its contact set point; the squeeze's force criterion is the wrists' (fw/fsm).
 //
-// Cases the firmware carries with a body frame: pipe_front (chest, both hands or the right one),
-// shown end to end in SIL. pipe_shoulder and pipe_side are refused (refusal() says why).
+// Cases the firmware carries with a body frame: pipe_front (chest, both hands or the right one)
+// and pipe_shoulder on the shoulder alone (variant no_hand: the shoulder is then the object
+// anchor), shown end to end in SIL. pipe_shoulder with a hand and pipe_side are refused
+// (refusal() says why).
 #include <cstdint>
 
 #include "fw/core/status.hpp"
@@ -54,9 +56,9 @@ constexpr const char* refusal(const fsm::CarryTask& t) {
   int n = 0;
   const fsm::BodyFrame f = body_frame_of(t, &n);
   if (n > 1) return "more than one body frame in one grasp (the controller has one body slot)";
-  if (f == fsm::BodyFrame::kRightShoulder)
-    return "pipe_shoulder: no reaching posture under the beam yet (raising the right arm to it makes the "
-           "upper arm intersect the beam resting on the shoulder)";
+  if (f == fsm::BodyFrame::kRightShoulder && t.variant != fsm::HandVariant::kNoHand)
+    return "pipe_shoulder with a hand: no reaching posture (raising the right arm to the beam makes the "
+           "upper arm intersect the beam resting on the shoulder); variant no_hand carries it on the shoulder alone";
   if (f == fsm::BodyFrame::kRightUpperArm)
     return "pipe_side: the upper-arm clamp (a pipe pressed from above against the right hand) has no "
            "reaching posture on the firmware robot yet";
@@ -82,6 +84,10 @@ Status assign_grasp_slots(const fsm::CarryTask& t, wbc::WbcSettings<S>& w) {
     if (w.grasp_frame[kBodySlot] < 0) return Status::kInvalidInput;
     w.n_grasp = kBodySlot + 1;
     w.n_hold = kHandSlots;  // the hands hold together; the body contact slides on the object
+    if (fsm::hand_count(fsm::carry_case(t.case_id), t.variant) == 0) {
+      w.object_anchor = kBodySlot;  // no hand holds the object: the lift and place move the body frame
+      w.n_hold = 0;                 // and no hand is tied to anything
+    }
   }
   return Status::kOk;
 }

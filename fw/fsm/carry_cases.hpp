@@ -41,6 +41,7 @@ constexpr std::uint8_t variant_bit(HandVariant v) { return static_cast<std::uint
 inline constexpr std::uint8_t kTwoHandedOnly = variant_bit(HandVariant::kTwoHanded);
 inline constexpr std::uint8_t kOneHandedOnly = variant_bit(HandVariant::kOneHanded);
 inline constexpr std::uint8_t kBothVariants = kTwoHandedOnly | kOneHandedOnly;
+inline constexpr std::uint8_t kNoHandOnly = variant_bit(HandVariant::kNoHand);
 
 /// A point of the object frame relative to the half-extents: p = scale (.) h + offset.
 struct ScaledPoint {
@@ -101,13 +102,13 @@ inline constexpr CarryCase kCarryCases[kCaseCount] = {
       {}, {}},
      2},
     // pipe-shoulder: far, front-back, body; beam on the right shoulder, steadied by the right hand
-    // (one-handed) or both hands in front of the shoulder. The robot leads facing
-    // away from the partner (back-facing: the better leader, Sect. 2.1.3).
+    // (one-handed) or both hands in front of the shoulder, or on the shoulder alone (no_hand). The
+    // robot leads facing away from the partner (back-facing: the better leader, Sect. 2.1.3).
     {CaseId::kPipeShoulder, "pipe_shoulder", RelativeTranslation::kFar, Facing::kBack, Facing::kFront,
-     GraspType::kBody, Role::kLeader, kBothVariants, HandVariant::kOneHanded, false, 0.05, {1.25, 0.06, 0.06}, 1.31,
+     GraspType::kBody, Role::kLeader, kBothVariants | kNoHandOnly, HandVariant::kOneHanded, false, 0.05, {1.25, 0.06, 0.06}, 1.31,
      {{{-1, 0, 0}, {0.50, -0.20, 0}}, kPi},
      {{{+1, 0, 0}, {-0.50, -0.20, 0}}, kPi},
-     {{BodyFrame::kRightShoulder, {{-1, 0, -1}, {0.50, 0, 0}}, {0, 0, -0.06}, {kPi, 0, 0}, kBothVariants},
+     {{BodyFrame::kRightShoulder, {{-1, 0, -1}, {0.50, 0, 0}}, {0, 0, -0.06}, {kPi, 0, 0}, kBothVariants | kNoHandOnly},
       {BodyFrame::kRightHand, {{-1, 0, -1}, {0.22, 0, 0}}, {0, 0, -0.08}, {kPi, 0, 0}, kBothVariants},
       {BodyFrame::kLeftHand, {{-1, 0, -1}, {0.10, 0, 0}}, {0, 0, -0.08}, {kPi, 0, 0}, kTwoHandedOnly},
       {}},

@@ -48,6 +48,11 @@ bool nominal_guard(Guard guard, const GuardContext& g) noexcept {
       return t.grasp_count > 0 && quasi_static(in, s) &&
              max_frame_error(in, t.grasp, t.grasp_count) <= s.pregrasp_tolerance;
     case Guard::kGraspClosed:
+      // A grasp without a sensed frame (a body frame alone, HandVariant::kNoHand) has no force to
+      // judge (Sect. 5.2: only the wrists measure): its contact is judged on position alone, at
+      // the contact face.
+      if (wrists == 0)
+        return t.grasp_count > 0 && max_frame_error(in, t.grasp, t.grasp_count) <= s.contact_tolerance_unsensed;
       return t.grasp_count > 0 && max_frame_error(in, t.grasp, t.grasp_count) <= s.contact_tolerance &&
              normal_force(in, t.grasp, t.grasp_count) >= squeeze_threshold(g.carry, s);
     case Guard::kLifted:

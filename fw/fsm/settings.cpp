@@ -31,6 +31,7 @@ Status FsmSettings::validate() const noexcept {
   }
   if (!(let_go_fraction > 0.0 && let_go_fraction < 1.0)) return Status::kInvalidInput;
   if (!(place_depth > 0.0 && place_depth < place_tolerance)) return Status::kInvalidInput;
+  if (!(contact_tolerance_unsensed > 0.0 && contact_tolerance_unsensed <= contact_tolerance)) return Status::kInvalidInput;
   if (qp_fail_confirm_ticks < 1 || qp_fail_confirm_ticks > ticks(kMaxDuration)) return Status::kInvalidInput;
   // The thresholds must be ordered: a lifted load must exceed the placed residue, and the force
   // limit must exceed every force a nominal guard waits for.

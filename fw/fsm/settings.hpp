@@ -24,6 +24,10 @@ struct FsmSettings {
   double stance_yaw_tolerance = 0.10;       ///< [rad] heading to the stance target
   double pregrasp_tolerance = 0.03;         ///< [m] each grasp frame to its pregrasp (and release) pose
   double contact_tolerance = 0.03;          ///< [m] each grasp frame to its contact pose (squeeze)
+  /// [m] the same for a grasp without a sensed frame (a body frame alone): no force shows the
+  /// contact, so the frame must be at the contact face (SIL, pipe_shoulder: with 0.03 m the squeeze
+  /// closed 2.6-3.0 cm under the beam and the lift spent its height reaching it).
+  double contact_tolerance_unsensed = 0.01;
   /// [N] sum over the sensed hands of the normal force along the approach: the guarded move of
   /// eq. 47 stops. A hand grasp only touches its handle; a body grasp squeezes.
   double squeeze_force_hand = 5.0;

@@ -31,10 +31,12 @@ enum class Role : std::uint8_t {
   kFollower = 1,  ///< eq. 17-19: impedance on the partner's force
 };
 
-/// Two-handed grasp or the spec's one-handed variant (Sect. 5.1, Fig. 7).
+/// Two-handed grasp or the spec's one-handed variant (Sect. 5.1, Fig. 7); for a body grasp also
+/// the body frame alone (no hand: pipe_shoulder on a robot whose arm cannot reach the beam).
 enum class HandVariant : std::uint8_t {
   kTwoHanded = 0,
   kOneHanded = 1,
+  kNoHand = 2,
 };
 
 /// Operational frames p_gr,i on the robot body (Sect. 4.3.3). Only the wrists carry F/T sensors
@@ -66,7 +68,14 @@ constexpr const char* to_string(Facing f) {
   return "?";
 }
 constexpr const char* to_string(Role r) { return r == Role::kLeader ? "leader" : "follower"; }
-constexpr const char* to_string(HandVariant v) { return v == HandVariant::kTwoHanded ? "two_handed" : "one_handed"; }
+constexpr const char* to_string(HandVariant v) {
+  switch (v) {
+    case HandVariant::kTwoHanded: return "two_handed";
+    case HandVariant::kOneHanded: return "one_handed";
+    case HandVariant::kNoHand: return "no_hand";
+  }
+  return "?";
+}
 constexpr const char* to_string(BodyFrame f) {
   switch (f) {
     case BodyFrame::kRightHand: return "right_hand";

@@ -214,9 +214,10 @@ void parse_carry(Section c, Scenario& sc) {
          "key 'controller.carry.case': expected table, pipe_shoulder, stretcher, bucket, pipe_side or pipe_front, got '" + name + "'");
   if (c.has("role"))
     cs.task.role = c.choice("role", "", {"leader", "follower"}) == "leader" ? Role::kLeader : Role::kFollower;
-  if (c.has("variant"))
-    cs.task.variant =
-        c.choice("variant", "", {"two_handed", "one_handed"}) == "two_handed" ? HandVariant::kTwoHanded : HandVariant::kOneHanded;
+  if (c.has("variant")) {
+    const std::string v = c.choice("variant", "", {"two_handed", "one_handed", "no_hand"});
+    cs.task.variant = v == "two_handed" ? HandVariant::kTwoHanded : v == "one_handed" ? HandVariant::kOneHanded : HandVariant::kNoHand;
+  }
   if (c.has("half_extents")) {
     cs.task.half_extents = c.vec3("half_extents", Range::positive(kMaxSize));
     sc.carry_half_extents_given = true;
@@ -228,6 +229,7 @@ void parse_carry(Section c, Scenario& sc) {
     cs.lead_yaw_rate = v.z();
   }
   cs.carry_distance = c.number("carry_distance", cs.carry_distance, Range::non_negative(kMaxDistance));
+  cs.approach_crouch = c.number("approach_crouch", cs.approach_crouch, Range::non_negative(0.15));
   cs.hand_orientation = c.choice("hand_targets", "pose", {"pose", "position"}) == "pose";
   if (c.has("fsm")) {
     Section f(c.get("fsm"), "controller.carry.fsm");

@@ -106,6 +106,23 @@ TEST(AppCarryStage, SettingsRefusePipeSideAndBadMissions) {
     ASSERT_NE(refusal(s.task), nullptr);
     EXPECT_NE(std::string(refusal(s.task)).find(fsm::to_string(id)), std::string::npos);
   }
+  // pipe_shoulder with a hand stays refused (the raised upper arm meets the beam); on the shoulder
+  // alone it is carried.
+  for (fsm::HandVariant v : {fsm::HandVariant::kTwoHanded, fsm::HandVariant::kOneHanded}) {
+    s.task = fsm::default_task(fsm::CaseId::kPipeShoulder);
+    s.task.variant = v;
+    EXPECT_EQ(s.validate(), Status::kInvalidInput) << fsm::to_string(v);
+  }
+  s.task = fsm::default_task(fsm::CaseId::kPipeShoulder);
+  s.task.variant = fsm::HandVariant::kNoHand;
+  EXPECT_EQ(s.validate(), Status::kOk);
+  EXPECT_EQ(refusal(s.task), nullptr);
+  s.approach_crouch = 0.2;
+  EXPECT_EQ(s.validate(), Status::kOutOfRange);
+  s.approach_crouch = -0.01;
+  EXPECT_EQ(s.validate(), Status::kOutOfRange);
+  s.approach_crouch = 0.05;
+  EXPECT_EQ(s.validate(), Status::kOk);
   s.task = fsm::default_task(fsm::CaseId::kTable);
   s.carry_distance = -1.0;
   EXPECT_EQ(s.validate(), Status::kOutOfRange);
@@ -197,6 +214,16 @@ TEST(AppCarryStage, BodyFramesBecomeTheControllersThirdGraspPoint) {
   ASSERT_EQ(wbc::robot_default_settings(w), Status::kOk);
   EXPECT_EQ(assign_grasp_slots(fsm::default_task(fsm::CaseId::kPipeSide), w), Status::kInvalidInput);
   EXPECT_EQ(assign_grasp_slots(fsm::default_task(fsm::CaseId::kPipeShoulder), w), Status::kInvalidInput);
+  // The shoulder alone: the body slot is the object anchor (the lift moves it) and nothing is
+  // held together (no hand takes part).
+  fsm::CarryTask shoulder = fsm::default_task(fsm::CaseId::kPipeShoulder);
+  shoulder.variant = fsm::HandVariant::kNoHand;
+  ASSERT_EQ(assign_grasp_slots(shoulder, w), Status::kOk);
+  EXPECT_EQ(w.n_grasp, 3);
+  EXPECT_EQ(w.object_anchor, kBodySlot);
+  EXPECT_EQ(w.n_hold, 0);
+  EXPECT_EQ(w.grasp_frame[kBodySlot], model::find_frame(model::robot::kTables, "RightShoulder"));
+  EXPECT_EQ(w.validate(), Status::kOk);
 }
 
 // The front wrap through the stage: the object seen where the case's stance is the robot's own,

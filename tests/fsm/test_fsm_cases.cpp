@@ -81,6 +81,16 @@ TEST(CarryCases, HandCountsAndOneHandedVariants) {
   EXPECT_TRUE(supports(carry_case(CaseId::kPipeFront), HandVariant::kOneHanded));
   EXPECT_FALSE(supports(carry_case(CaseId::kBucket), HandVariant::kTwoHanded));
   EXPECT_FALSE(supports(carry_case(CaseId::kStretcher), HandVariant::kOneHanded));
+  // The shoulder alone (no hand): only the shoulder-mounted case, with its body frame and no hand.
+  for (const CarryCase& c : kCarryCases) {
+    EXPECT_EQ(supports(c, HandVariant::kNoHand), c.id == CaseId::kPipeShoulder) << c.name;
+  }
+  EXPECT_EQ(hand_count(carry_case(CaseId::kPipeShoulder), HandVariant::kNoHand), 0);
+  GraspTarget t[kMaxGraspPoints];
+  ASSERT_EQ(grasp_targets(carry_case(CaseId::kPipeShoulder), HandVariant::kNoHand, Eigen::Vector3d(1.25, 0.06, 0.06),
+                          ObjectPose{}, GraspPose::kContact, t),
+            1);
+  EXPECT_EQ(t[0].frame, BodyFrame::kRightShoulder);
   for (const CarryCase& c : kCarryCases) {
     EXPECT_TRUE(supports(c, c.default_variant)) << c.name;
     for (HandVariant v : {HandVariant::kTwoHanded, HandVariant::kOneHanded}) {

@@ -149,6 +149,37 @@ TEST(NominalRun, OneHandedVariantsCompleteWithOneHand) {
 }
 
 // The approach: stance targets follow the object; the robot ends at the case's stance.
+// The shoulder alone (no hand): the same sequence with no wrist in the grasp; the squeeze closes
+// on the shoulder's position (no force measures it), lift and place on the object height.
+TEST(NominalRun, NoHandVariantCompletesOnTheShoulderAlone) {
+  CarryTask task = default_task(CaseId::kPipeShoulder);
+  task.variant = HandVariant::kNoHand;
+  Fsm fsm;
+  ASSERT_EQ(fsm.configure(FsmSettings{}, task), Status::kOk);
+  Plant plant(task, resting_object(CaseId::kPipeShoulder));
+  int max_hands = 0, max_points = 0;
+  bool left_idle = false;
+  std::vector<State> order;
+  const bool done = run_until(
+      fsm, plant, [&](const FsmOutput& o) { return left_idle && o.state == State::kIdle; },
+      [&](const FsmOutput& o) {
+        if (o.state != State::kIdle) left_idle = true;
+        if (order.empty() || order.back() != o.state) order.push_back(o.state);
+        int hands = 0;
+        for (int i = 0; i < o.grasp_count; ++i) hands += wrist_sensor_index(o.grasp[i].frame) >= 0 ? 1 : 0;
+        if (hands > max_hands) max_hands = hands;
+        if (o.grasp_count > max_points) max_points = o.grasp_count;
+      });
+  EXPECT_TRUE(done) << "stuck in " << to_string(fsm.state());
+  const std::vector<State> expected = {State::kIdle,  State::kWalkToObject, State::kPregrasp,
+                                       State::kSqueeze, State::kLift,       State::kCarry,
+                                       State::kPlace, State::kRelease,      State::kIdle};
+  EXPECT_EQ(order, expected);
+  EXPECT_EQ(max_hands, 0);
+  EXPECT_EQ(max_points, 1);  // the shoulder
+  EXPECT_EQ(fsm.faults().total(), 0u);
+}
+
 TEST(NominalRun, WalkToObjectEndsAtTheStanceTarget) {
   const CarryTask task = default_task(CaseId::kStretcher);
   Fsm fsm;

@@ -122,6 +122,27 @@ TEST(SimCarry, PipeFrontLeaderHugsLiftsCarriesPlacesReleases) {
   expect_complete_carry(s, sc, 2.0, 0.025);  // half the case's 0.05 m lift
 }
 
+TEST(SimCarry, PipeShoulderLeaderDucksUnderLiftsCarriesPlacesReleases) {
+  // The shoulder-mounted beam (body grasp, no hand: the right arm cannot reach the beam without
+  // its upper arm meeting it): the robot walks in crouched under the beam, the shoulder frame (the
+  // WBC's object anchor, no force sensor) rises to its bottom face, the lift straightens the legs.
+  // The robot leads; the partner holds the rear end.
+  Scenario sc;
+  const RunSummary s = run_file("carry_pipe_shoulder.yaml", &sc);
+  expect_complete_carry(s, sc, 2.0, 0.025);  // half the case's 0.05 m lift
+  // The beam rests on the shoulder and the partner's hand: the partner's share of the weight
+  // follows from the lever arms about the beam's centre, the shoulder's contact 0.5 m from the
+  // robot's end (the case's contact point) and the partner's handle (the scenario's). Within a
+  // third, as for the stretcher (the robot's pull and the gait's bob).
+  const cocarry::fsm::GraspPointSpec& shoulder = cocarry::fsm::carry_case(cocarry::fsm::CaseId::kPipeShoulder).points[0];
+  ASSERT_EQ(shoulder.frame, cocarry::fsm::BodyFrame::kRightShoulder);
+  const double hx = 0.5 * sc.object.size.x();
+  const double shoulder_arm = -(shoulder.contact.scale[0] * hx + shoulder.contact.offset[0]);
+  const double partner_arm = sc.object.handles.at(sc.human_handle).translation().x();
+  const double share = sc.object.mass * 9.81 * shoulder_arm / (shoulder_arm + partner_arm);
+  EXPECT_NEAR(s.carry.force_mean, share, share / 3.0);
+}
+
 // Perturbed variants (sim/scenarios/*_heavy, *_pause, *_fast: overlays of the passing cases) must
 // pass the same checks as their base: a heavier object, another pause, a faster pace. Minutes of
 // simulation: CTest entry test_sim_carry_variants, label long.
