@@ -126,7 +126,8 @@ TEST(SimCarry, PipeShoulderLeaderDucksUnderLiftsCarriesPlacesReleases) {
   // The shoulder-mounted beam (body grasp, no hand: the right arm cannot reach the beam without
   // its upper arm meeting it): the robot walks in crouched under the beam, the shoulder frame (the
   // WBC's object anchor, no force sensor) rises to its bottom face, the lift straightens the legs.
-  // The robot leads; the partner holds the rear end.
+  // The robot leads; the partner holds the rear end. Marginal: most perturbations of this
+  // scenario tip over in the carry (docs/sim.md "Known limits"), so it has no perturbed variants.
   Scenario sc;
   const RunSummary s = run_file("carry_pipe_shoulder.yaml", &sc);
   expect_complete_carry(s, sc, 2.0, 0.025);  // half the case's 0.05 m lift
