@@ -305,6 +305,8 @@ class CarryStage {
     }
     // Object frame o of the WBC = the anchor grasp frame (slot 0, robot_default_settings): its
     // set point is where the anchor is when the object is at the FSM's o_des.
+    // The carry's walking holds (eq. 49-50) servo the object's height alone: the lift height.
+    manip.object_height = o.state == fsm::State::kCarry && o.object_target_valid && rel_valid_;
     if (o.object_target_valid && rel_valid_) {
       const Eigen::Isometry3d O = pose_of(o.object_target);
       const Eigen::Isometry3d H = O * rel_.inverse();

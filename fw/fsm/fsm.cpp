@@ -37,6 +37,7 @@ Status Fsm::configure(const FsmSettings& settings, const CarryTask& task) noexce
   role_request_last_ = false;
   grasped_object_ = ObjectPose{};
   place_target_ = ObjectPose{};
+  place_set_down_ = false;
   released_object_ = ObjectPose{};
   targets_ = TickTargets{};
   monitor_.reset();
@@ -52,6 +53,8 @@ void Fsm::compute_targets(const FsmInputs& in) noexcept {
   const Eigen::Vector3d& h = task_.half_extents;
   if (spec.targets == TargetKind::kFrozen) return;
   if (uses_live_object(spec.targets) && !in.object_valid) return;  // keep the last (sensor fault follows)
+
+  if (spec.targets == TargetKind::kPlace) stop_place_on_support(in, c);
 
   TickTargets t;
   switch (spec.targets) {
@@ -75,6 +78,11 @@ void Fsm::compute_targets(const FsmInputs& in) noexcept {
       t.object_target = spec.targets == TargetKind::kLift    ? shifted_up(grasped_object_, c.lift_height)
                         : spec.targets == TargetKind::kPlace ? place_target_
                                                              : in.object;
+      // Carrying: where the object is and how it is turned, at the height the lift raised it to
+      // (the walking holds servo that height alone, docs/fsm.md): a hand that rose with the gait
+      // or the posture took the partner's share of the weight, and nothing brought it back.
+      if (spec.targets == TargetKind::kCarry)
+        t.object_target.position.z() = grasped_object_.position.z() + c.lift_height;
       t.grasp_count = grasp_targets(c, task_.variant, h, t.object_target, GraspPose::kContact, t.grasp);
       break;
     case TargetKind::kRelease:
@@ -82,6 +90,22 @@ void Fsm::compute_targets(const FsmInputs& in) noexcept {
       break;
   }
   targets_ = t;
+}
+
+void Fsm::stop_place_on_support(const FsmInputs& in, const CarryCase& c) noexcept {
+  // The place's set point lies place_depth below the lift's start so that the support, not the
+  // set point, stops the object. While the support carries it (the wrists' load at most the
+  // placed guard's, the object within the place tolerance of that height) the set point stays
+  // where the object is; while the wrists still carry more, it is the deep one again. A hand
+  // driven on into a held object that rests on the floor pressed it with the servos' stiffness
+  // (SIL, bucket: a straight arm over it, 1.5 cm -> 250 N at the wrist, force_too_large).
+  if (!c.weight_on_wrists || !in.object_valid) return;
+  const double load = vertical_load(in, wrist_mask(targets_.grasp, targets_.grasp_count));
+  const double above = in.object.position.z() - grasped_object_.position.z();
+  const bool supported = load <= settings_.placed_max_load && above <= settings_.place_tolerance;
+  if (supported && !place_set_down_) place_target_.position.z() = in.object.position.z();
+  if (!supported) place_target_.position.z() = grasped_object_.position.z() - settings_.place_depth;
+  place_set_down_ = supported;
 }
 
 void Fsm::enter(State to, Guard guard, const FsmInputs& in) noexcept {
@@ -107,6 +131,7 @@ void Fsm::enter(State to, Guard guard, const FsmInputs& in) noexcept {
       // Where the object is now, just below the height it was lifted from (the support stops it).
       place_target_ = in.object;
       place_target_.position.z() = grasped_object_.position.z() - settings_.place_depth;
+      place_set_down_ = false;
       break;
     case State::kRelease:
       released_object_ = in.object;

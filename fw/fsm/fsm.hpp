@@ -43,6 +43,7 @@ class Fsm {
 
  private:
   void compute_targets(const FsmInputs& in) noexcept;
+  void stop_place_on_support(const FsmInputs& in, const CarryCase& c) noexcept;
   void enter(State to, Guard guard, const FsmInputs& in) noexcept;
   void handle_role_request(const FsmInputs& in) noexcept;
   void publish(const FsmInputs& in) noexcept;
@@ -61,6 +62,7 @@ class Fsm {
 
   ObjectPose grasped_object_{};   ///< object pose at the start of the lift
   ObjectPose place_target_{};     ///< o_des of the place (latched on entry)
+  bool place_set_down_ = false;   ///< the support carries the object: the place's set point stays
   ObjectPose released_object_{};  ///< object pose at the start of the release
   TickTargets targets_{};
   FaultMonitor monitor_{};

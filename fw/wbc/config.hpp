@@ -59,21 +59,24 @@ struct SubtaskConfig {
   bool guarded;          ///< squeeze: a grasp point stops when its measured force exceeds a threshold
   bool hold;             ///< p_gr,i'' - p_gr,i+1'' = 0, i = 1..n-1 (Sect. 4.3.5)
   bool object;           ///< f_sp on the object frame o (lift, place)
+  /// f_sp on the height of the object frame o alone, when the reference asks for it
+  /// (References::object_height): the walking holds (eq. 49-50) while carrying, see docs/wbc.md
+  bool object_height;
 };
 
-//                                contact        com_tr torso  swing  grasp  guard  hold   object
+//                                contact        com_tr torso  swing  grasp  guard  hold   object height
 inline constexpr SubtaskConfig kSubtasks[static_cast<int>(WbcState::kCount)] = {
-    /* DS        (44) */ {{true, true},   true,  true,  false, false, false, false, false},
-    /* LSS       (45) */ {{true, false},  true,  true,  true,  false, false, false, false},
-    /* RSS       (45) */ {{false, true},  true,  true,  true,  false, false, false, false},
-    /* pregrasp  (46) */ {{true, true},   false, false, false, true,  false, false, false},
-    /* release   (46) */ {{true, true},   false, false, false, true,  false, false, false},
-    /* squeeze   (47) */ {{true, true},   false, false, false, true,  true,  false, false},
-    /* hold_lift (48) */ {{true, true},   false, false, false, false, false, true,  true},
-    /* hold_place(48) */ {{true, true},   false, false, false, false, false, true,  true},
-    /* hold_DS   (49) */ {{true, true},   true,  true,  false, false, false, true,  false},
-    /* hold_LSS  (50) */ {{true, false},  true,  true,  true,  false, false, true,  false},
-    /* hold_RSS  (50) */ {{false, true},  true,  true,  true,  false, false, true,  false},
+    /* DS        (44) */ {{true, true},   true,  true,  false, false, false, false, false, false},
+    /* LSS       (45) */ {{true, false},  true,  true,  true,  false, false, false, false, false},
+    /* RSS       (45) */ {{false, true},  true,  true,  true,  false, false, false, false, false},
+    /* pregrasp  (46) */ {{true, true},   false, false, false, true,  false, false, false, false},
+    /* release   (46) */ {{true, true},   false, false, false, true,  false, false, false, false},
+    /* squeeze   (47) */ {{true, true},   false, false, false, true,  true,  false, false, false},
+    /* hold_lift (48) */ {{true, true},   false, false, false, false, false, true,  true,  false},
+    /* hold_place(48) */ {{true, true},   false, false, false, false, false, true,  true,  false},
+    /* hold_DS   (49) */ {{true, true},   true,  true,  false, false, false, true,  false, true},
+    /* hold_LSS  (50) */ {{true, false},  true,  true,  true,  false, false, true,  false, true},
+    /* hold_RSS  (50) */ {{false, true},  true,  true,  true,  false, false, true,  false, true},
 };
 
 constexpr const SubtaskConfig& subtask(WbcState s) { return kSubtasks[static_cast<int>(s)]; }

@@ -68,6 +68,9 @@ class WholeBodyController {
     S swing_yaw = S(0), swing_yaw_rate = S(0);                               ///< [rad], [rad/s]
     Pose grasp[kMaxGraspPoints];                                             ///< p_grdes,i
     Pose object;                                                             ///< o_des
+    /// Walking holds (SubtaskConfig::object_height): servo the object frame's height to
+    /// object.p.z() alone (false: eq. 49-50 as written, no object task)
+    bool object_height = false;
     JointVector posture = JointVector::Zero();                               ///< q_des (eq. 28)
     JointVector posture_weight = JointVector::Ones();  ///< per-joint factor on w_posture (eq. 28; 1 = uniform)
     S grasp_force[kMaxGraspPoints] = {};  ///< [N] measured force magnitude at each grasp point (guarded move)

@@ -115,6 +115,7 @@ void WholeBodyTick<S>::build_references(const wpg::WpgReference<S>& ref, const e
     wref_.grasp_external_force[i] = i < 2 ? est.hand_force_world[i] : Vec3::Zero();
   }
   wref_.object = manip.object;
+  wref_.object_height = manip.object_height;
 }
 
 template <typename S>

@@ -50,6 +50,8 @@ struct ManipulationReference {
   using Pose = typename RobotController<S>::Pose;
   Pose grasp[kMaxGraspPoints]{};
   Pose object{};
+  /// Walking holds: servo the object's height to object.p.z() (the carry; References::object_height)
+  bool object_height = false;
 };
 
 enum class [[nodiscard]] TickStatus : std::uint8_t {

@@ -89,7 +89,9 @@ bool assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
       }
     }
     // w1 tracking term, split along the walking direction (the lateral factor acts across it).
-    SparseRow<S> r[2];
+    // r_across: the follower's rows with imp_damping_across (when on) for the row across it.
+    SparseRow<S> r[2], r_across[2];
+    const bool across = st.mode == Mode::kFollower && st.imp_damping_across > S(0);
     for (int axis = 0; axis < 2; ++axis) {
       if (ref.stop) {
         accumulate(com_combination(cd, k, axis, x0[axis], S(0), S(1), S(0)), st.w_stop, matrices, qp);
@@ -112,22 +114,28 @@ bool assemble_mpc(const Settings<S>& st, const Condensing<S>& cd, const Schedule
           r[axis] = com_combination(cd, k, axis, x0[axis], st.imp_stiffness[axis] * im, st.imp_damping[axis] * im,
                                     st.imp_mass[axis] * im);
           r[axis].constant -= (st.imp_stiffness[axis] * ref.anchor(axis) + pred.force[k](axis)) * im;
+          if (across) {
+            r_across[axis] = com_combination(cd, k, axis, x0[axis], st.imp_stiffness[axis] * im,
+                                             st.imp_damping_across * im, st.imp_mass[axis] * im);
+            r_across[axis].constant -= (st.imp_stiffness[axis] * ref.anchor(axis) + pred.force[k](axis)) * im;
+          }
           break;
         }
       }
     }
     if (ref.stop) continue;
     const S w_lat = st.w_track * st.w_track_lateral;
+    const SparseRow<S>* rl = across ? r_across : r;  // the rows the lateral one is made of
     if (ref.track_yaw == S(0)) {
       accumulate(r[0], st.w_track, matrices, qp);
-      accumulate(r[1], w_lat, matrices, qp);
+      accumulate(rl[1], w_lat, matrices, qp);
     } else {
       const S c = std::cos(ref.track_yaw), sn = std::sin(ref.track_yaw);
-      SparseRow<S> fwd = r[0], lat = r[0];
+      SparseRow<S> fwd = r[0], lat = rl[0];
       fwd.scale(c);
       fwd.append_scaled(r[1], sn);
       lat.scale(-sn);
-      lat.append_scaled(r[1], c);
+      lat.append_scaled(rl[1], c);
       accumulate(fwd, st.w_track, matrices, qp);
       accumulate(lat, w_lat, matrices, qp);
     }

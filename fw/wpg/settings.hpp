@@ -105,6 +105,12 @@ struct Settings {
   S imp_mass[2]{S(0), S(0)};        ///< M [kg]
   S imp_damping[2]{S(200), S(200)};  ///< B [N s/m]
   S imp_stiffness[2]{S(0), S(0)};   ///< K [N/m] about the CoM position at init()
+  /// B [N s/m] across the tracking direction (the heading; world y without one) in place of
+  /// imp_damping there; negative: off (imp_damping per world axis). A partner beside the robot
+  /// (bucket) pulls across its heading through a sideways arm: a follower that resists lateral
+  /// velocity with B pins the ZMP at the inner sole edges (eq. 18 also penalises the gait's own
+  /// sway), a small B lets the CoM sway and give way (docs/wpg.md "Follower across its heading").
+  S imp_damping_across{S(-1)};
 
   // Leader tracking gains (eq. 20), per axis.
   S lead_damping[2]{S(2.0), S(2.0)};    ///< B [1/s]
@@ -175,6 +181,7 @@ struct Settings {
       if (imp_mass[a] + imp_damping[a] + imp_stiffness[a] <= S(0)) return false;
       if (!nonneg(lead_damping[a]) || !nonneg(lead_stiffness[a])) return false;
     }
+    if (!(imp_damping_across < S(0) || imp_damping_across > S(0)) || !(imp_damping_across < S(1e6))) return false;
     if (!pos(max_jerk) || !pos(w_stop) || !pos(w_zmp_relaxed)) return false;
     if (!nonneg(wrench_force_max) || !nonneg(wrench_torque_max)) return false;
     if (!pos(max_force) || !pos(max_torque) || !pos(min_normal_force) || !pos(max_velocity)) return false;
@@ -191,6 +198,7 @@ void copy_tunables(Settings<S>& to, const Settings<S>& from) {
     to.imp_damping[a] = from.imp_damping[a];
     to.imp_stiffness[a] = from.imp_stiffness[a];
   }
+  to.imp_damping_across = from.imp_damping_across;
   to.margin_x = from.margin_x;
   to.margin_y = from.margin_y;
 }

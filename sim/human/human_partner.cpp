@@ -38,13 +38,14 @@ Wrench HumanPartner::update(double t, double dt, const Eigen::Isometry3d& handle
   const double dz = std::clamp(lift_target_ - lift_now_, -lift_speed_ * dt, lift_speed_ * dt);
   lift_now_ += dz;
   hand_.translation().z() += dz;
+  const Eigen::Vector3d K = s_.stiffness(), D = s_.damping();  // per world axis: x, y horizontal
   Wrench w;
   if (s_.behaviour == HumanBehaviour::kFollower && s_.grip) {
     // Compliant follower: hand admittance b v_h = F_felt = -f (horizontal), solved implicitly with
     // the spring-damper f = K e + D (v_h - v) so the loop is stable for any D / b.
     const Eigen::Vector3d e = hand_.translation() - handle.translation();
-    w.f = s_.k_lin * e - s_.d_lin * v_handle;
-    const double k = 1.0 / (1.0 + s_.d_lin / s_.follower_damping);
+    w.f = K.cwiseProduct(e) - D.cwiseProduct(v_handle);
+    const double k = 1.0 / (1.0 + D.x() / s_.follower_damping);
     w.f.x() *= k;
     w.f.y() *= k;
     hand_vel_ = Eigen::Vector3d(-w.f.x(), -w.f.y(), 0.0) / s_.follower_damping;
@@ -59,7 +60,7 @@ Wrench HumanPartner::update(double t, double dt, const Eigen::Isometry3d& handle
     }
     hand_.translation() += (hand_vel_ + drift_) * dt;
     if (s_.grip)  // 6D spring-damper from the hand to the handle: f = K (x_h - x) + D (v_h - v)
-      w.f = s_.k_lin * (hand_.translation() - handle.translation()) + s_.d_lin * (hand_vel_ - v_handle);
+      w.f = K.cwiseProduct(hand_.translation() - handle.translation()) + D.cwiseProduct(hand_vel_ - v_handle);
   }
   if (s_.grip) {
     const Eigen::AngleAxisd e(hand_.linear() * handle.linear().transpose());

@@ -32,6 +32,18 @@ struct HumanSettings {
   HumanBehaviour behaviour = HumanBehaviour::kHold;
   bool grip = true;                   ///< holds through the spring (false: scripted forces only)
   double k_lin = 3000, d_lin = 150;   ///< [N/m], [N s/m] arm stiffness/damping
+  /// [N/m], [N s/m] the arm's horizontal stiffness/damping where they differ from the vertical
+  /// ones (k_lin, d_lin); negative: the same. A person's arm gives way sideways far more than it
+  /// sags under a load it carries.
+  double k_horizontal = -1, d_horizontal = -1;
+  Eigen::Vector3d stiffness() const {
+    const double kh = k_horizontal >= 0 ? k_horizontal : k_lin;
+    return Eigen::Vector3d(kh, kh, k_lin);
+  }
+  Eigen::Vector3d damping() const {
+    const double dh = d_horizontal >= 0 ? d_horizontal : d_lin;
+    return Eigen::Vector3d(dh, dh, d_lin);
+  }
   double k_ang = 60, d_ang = 3;       ///< [N m/rad], [N m s/rad]
   // leader
   double speed = 0.1;                 ///< [m/s]

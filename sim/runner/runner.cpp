@@ -1,7 +1,6 @@
 #include "sim/runner/runner.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
@@ -183,6 +182,7 @@ void apply_scenario_tuning(const Scenario& sc, app::AppSettings<double>& s) {
   if (!std::isnan(tu.posture_weight)) s.tick.wbc.w_posture = tu.posture_weight;
   if (!std::isnan(tu.posture_stiffness)) s.tick.wbc.posture.stiffness = tu.posture_stiffness;
   if (!std::isnan(tu.follower_damping)) s.wpg.imp_damping[0] = s.wpg.imp_damping[1] = tu.follower_damping;
+  if (!std::isnan(tu.follower_lateral_damping)) s.wpg.imp_damping_across = tu.follower_lateral_damping;
 }
 
 bool firmware_standing_posture(std::map<std::string, double>& posture, std::string& error) {

@@ -389,6 +389,8 @@ void parse_human(Section s, Scenario& sc) {
   h.grip = s.boolean("grip", true);
   h.k_lin = s.number("stiffness", h.k_lin, Range::positive(kMaxGain));
   h.d_lin = s.number("damping", h.d_lin, Range::non_negative(kMaxGain));
+  if (s.has("horizontal_stiffness")) h.k_horizontal = s.number("horizontal_stiffness", 0, Range::positive(kMaxGain));
+  if (s.has("horizontal_damping")) h.d_horizontal = s.number("horizontal_damping", 0, Range::non_negative(kMaxGain));
   h.k_ang = s.number("angular_stiffness", h.k_ang, Range::non_negative(kMaxGain));
   h.d_ang = s.number("angular_damping", h.d_ang, Range::non_negative(kMaxGain));
   h.speed = s.number("speed", h.speed, Range::magnitude(5));
@@ -502,6 +504,8 @@ void parse_root(const YAML::Node& root, Scenario& sc) {
       f.offset_leak_time = t.number("offset_leak_time", f.offset_leak_time, Range::non_negative(kMaxDuration));
       f.com_stiffness = t.number("com_stiffness", f.com_stiffness, Range::non_negative(1e4));
       f.follower_damping = t.number("follower_damping", f.follower_damping, Range::positive(kMaxGain));
+      f.follower_lateral_damping =
+          t.number("follower_lateral_damping", f.follower_lateral_damping, Range::positive(kMaxGain));
       f.grasp_weight = t.number("grasp_weight", f.grasp_weight, Range::positive(1e6));
       f.grasp_stiffness = t.number("grasp_stiffness", f.grasp_stiffness, Range::non_negative(1e4));
       f.posture_weight = t.number("posture_weight", f.posture_weight, Range::positive(1e6));

@@ -35,6 +35,7 @@ struct FirmwareTuning {
   int external_forces = -1;             ///< measured hand forces in the WBC dynamics: 0 off, 1 on
   double com_stiffness = NAN;           ///< WBC CoM task K [1/s^2]
   double follower_damping = NAN;        ///< WPG follower impedance B (eq. 17), both axes [N s/m]
+  double follower_lateral_damping = NAN;  ///< WPG follower B across its heading (imp_damping_across) [N s/m]
   double grasp_weight = NAN;            ///< WBC grasp set-point task weight w_grasp
   double grasp_stiffness = NAN;         ///< WBC grasp task K [1/s^2]
   double posture_weight = NAN;          ///< WBC posture task weight w_posture (eq. 28)

@@ -122,6 +122,16 @@ TEST(SimCarry, PipeFrontLeaderHugsLiftsCarriesPlacesReleases) {
   expect_complete_carry(s, sc, 2.0, 0.025);  // half the case's 0.05 m lift
 }
 
+TEST(SimCarry, BucketFollowerOneHandSideBySideLiftsFollowsPlacesReleases) {
+  // The near, side-by-side case: one right hand on the robot's half of a shared handle, the
+  // partner beside the robot walking along its heading; the robot follows through its wrist F/T
+  // (the follower compliant across its heading), holds the hand at the lift height while it
+  // walks, places on the operator's request once the partner has stopped.
+  Scenario sc;
+  const RunSummary s = run_file("carry_bucket.yaml", &sc);
+  expect_complete_carry(s, sc, 2.0, 0.05);  // half the bucket case's 0.10 m lift
+}
+
 // Perturbed variants (sim/scenarios/*_heavy, *_pause, *_fast: overlays of the passing cases) must
 // pass the same checks as their base: a heavier object, another pause, a faster pace. Minutes of
 // simulation: CTest entry test_sim_carry_variants, label long.

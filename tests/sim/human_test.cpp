@@ -137,3 +137,34 @@ TEST(SimHuman, ScriptedPullIsAppliedAndLogged) {
   EXPECT_NEAR(impulse, 150.0 * 1.5, 0.5);
   EXPECT_NEAR(s.v(), impulse / 10.0, 1e-6);
 }
+
+TEST(SimHuman, HorizontalArmStiffnessAndDampingApplyAcrossOnlyTheVerticalKeepsItsOwn) {
+  // A hand held still (hold): the handle displaced by (0.02, -0.04, 0.01) m and moving at
+  // (0.1, 0.2, -0.3) m/s. Horizontal 250 N/m, 40 N s/m; vertical 1000 N/m, 60 N s/m:
+  // f = K (x_h - x) + D (v_h - v) per axis, worked out by hand.
+  HumanSettings hs;
+  hs.behaviour = HumanBehaviour::kHold;
+  hs.k_lin = 1000.0;
+  hs.d_lin = 60.0;
+  hs.k_horizontal = 250.0;
+  hs.d_horizontal = 40.0;
+  HumanPartner h(hs);
+  Eigen::Isometry3d grip = Eigen::Isometry3d::Identity();
+  grip.translation() = Eigen::Vector3d(1.0, 2.0, 0.8);
+  h.reset(grip);
+  Eigen::Isometry3d handle = grip;
+  handle.translation() += Eigen::Vector3d(0.02, -0.04, 0.01);
+  const Wrench w = h.update(0.0, 0.001, handle, Eigen::Vector3d(0.1, 0.2, -0.3), Eigen::Vector3d::Zero());
+  EXPECT_NEAR(w.f.x(), -250.0 * 0.02 - 40.0 * 0.1, 1e-9);   // -9 N
+  EXPECT_NEAR(w.f.y(), 250.0 * 0.04 - 40.0 * 0.2, 1e-9);    // +2 N
+  EXPECT_NEAR(w.f.z(), -1000.0 * 0.01 + 60.0 * 0.3, 1e-9);  // +8 N
+  // Unset, the horizontal axes take the vertical values (the isotropic arm of every other scenario).
+  HumanSettings iso = hs;
+  iso.k_horizontal = iso.d_horizontal = -1.0;
+  HumanPartner g(iso);
+  g.reset(grip);
+  const Wrench v = g.update(0.0, 0.001, handle, Eigen::Vector3d(0.1, 0.2, -0.3), Eigen::Vector3d::Zero());
+  EXPECT_NEAR(v.f.x(), -1000.0 * 0.02 - 60.0 * 0.1, 1e-9);
+  EXPECT_NEAR(v.f.y(), 1000.0 * 0.04 - 60.0 * 0.2, 1e-9);
+  EXPECT_NEAR(v.f.z(), -1000.0 * 0.01 + 60.0 * 0.3, 1e-9);
+}

@@ -86,7 +86,8 @@ void WholeBodyController<S, NB, NF>::build_objective(const References& ref, cons
                      settings_.w_grasp);
     }
   }
-  if (cfg.object && settings_.n_grasp > 0) {
+  const bool height_only = !cfg.object && cfg.object_height && ref.object_height;
+  if ((cfg.object || height_only) && settings_.n_grasp > 0) {
     // Object frame o rigidly attached to the anchor grasp frame: J_o = [J_lin - [r]x J_ang; J_ang],
     // bias a_o = a_a + alpha x r + w x (w x r) (the bias part of alpha is bias_ang).
     const int slot = kSlotGrasp0 + settings_.object_anchor;
@@ -119,7 +120,15 @@ void WholeBodyController<S, NB, NF>::build_objective(const References& ref, cons
     const Vec6 a_des =
         desired_acceleration<S, 6>(err, zero6, vel_o, zero6, settings_.object.stiffness, settings_.object.b());
     task_b_ = a_des - bias_o;
-    add_task_rows(6, settings_.w_object);
+    if (height_only) {
+      // The height row alone (world z): the hands free to move with the walk horizontally and
+      // to turn with the object, held at the height the lift left them.
+      task_A_.row(0) = task_A_.row(2);
+      task_b_(0) = task_b_(2);
+      add_task_rows(1, settings_.w_object);
+    } else {
+      add_task_rows(6, settings_.w_object);
+    }
   }
   // Posture (eq. 28), joints only: K (q_des - q) - B qdot - qddot, diagonal.
   const S Kp = settings_.posture.stiffness, Bp = settings_.posture.b(), wp = settings_.w_posture;
