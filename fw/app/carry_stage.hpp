@@ -59,6 +59,12 @@ struct CarrySettings {
   /// cannot hold palm-down at every reachable point; a compromise on the 6D task then keeps the
   /// hand off its position target).
   bool hand_orientation = true;
+  /// While carrying, the walking holds (eq. 49-50) also servo the anchor hand's height to where
+  /// the lift left it (a one-row object task, docs/app.md). The one-handed side carry (bucket)
+  /// needs it: with the arm held by the posture alone the hand rose with the leaning torso and
+  /// took the partner's share. Off by default: on the stretcher it tilted the held end under the
+  /// partner's pull spikes and the robot fell 19 s into the carry (SIL).
+  bool hold_hand_height = false;
   /// Factor on the posture weight of the upper body (waist and arms) while carrying (carry, safe hold): the
   /// walking subtasks (eq. 49-50) have no hand task, and with the uniform posture weight the QP
   /// swung the held arms to track the CoM (hands bouncing 5 cm per step, then a fall). Raising the
@@ -197,6 +203,7 @@ class CarryStage {
     after_step(o);
     posture_changed_ = false;
     if (o.state_changed && o.state == fsm::State::kCarry) {
+      carry_hand_z_ = hand_p_[0].z();  // where the lift left the anchor hand (model state)
       // The upper body holds where the lift left it, stiffly (walking subtasks: no hand task; the
       // waist bent forward for the reach and, pulled back to q0, raised the held hands).
       for (int k = 0; k < kArmJoints; ++k) {
@@ -305,8 +312,19 @@ class CarryStage {
     }
     // Object frame o of the WBC = the anchor grasp frame (slot 0, robot_default_settings): its
     // set point is where the anchor is when the object is at the FSM's o_des.
-    // The carry's walking holds (eq. 49-50) servo the object's height alone: the lift height.
-    manip.object_height = o.state == fsm::State::kCarry && o.object_target_valid && rel_valid_;
+    // The carry's walking holds (eq. 49-50) servo the anchor hand's height alone, at the height
+    // the lift left it (carry_hand_z_): with the arms held only by the posture, the hand rose
+    // with the torso (the waist leaning back to move the CoM against the load), took the
+    // partner's share of the weight and leaned further (SIL, bucket: 0.80 -> 0.86 m, 29 -> 90 N).
+    // On the hand, not on the object frame: a set point on O turned with the object's tilt
+    // swings the hand by the lever to O (stretcher: 1 m; +-1.5 cm at the hands).
+    if (settings_.hold_hand_height && o.state == fsm::State::kCarry && rel_valid_) {
+      manip.object_height = true;
+      manip.object.p = Vec3(static_cast<S>(hand_p_[0].x()), static_cast<S>(hand_p_[0].y()), static_cast<S>(carry_hand_z_));
+      manip.object.R = hand_R_[0].template cast<S>();
+      return;
+    }
+    manip.object_height = false;
     if (o.object_target_valid && rel_valid_) {
       const Eigen::Isometry3d O = pose_of(o.object_target);
       const Eigen::Isometry3d H = O * rel_.inverse();
@@ -507,6 +525,7 @@ class CarryStage {
   JointVector q0_posture_ = JointVector::Zero(), posture_ = JointVector::Zero();
   JointVector posture_weight_ = JointVector::Ones();
   bool posture_changed_ = false;
+  double carry_hand_z_ = 0.0;  ///< [m] the anchor hand's height at the start of the carry (its set point)
 };
 
 }  // namespace cocarry::app

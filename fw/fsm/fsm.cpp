@@ -78,11 +78,6 @@ void Fsm::compute_targets(const FsmInputs& in) noexcept {
       t.object_target = spec.targets == TargetKind::kLift    ? shifted_up(grasped_object_, c.lift_height)
                         : spec.targets == TargetKind::kPlace ? place_target_
                                                              : in.object;
-      // Carrying: where the object is and how it is turned, at the height the lift raised it to
-      // (the walking holds servo that height alone, docs/fsm.md): a hand that rose with the gait
-      // or the posture took the partner's share of the weight, and nothing brought it back.
-      if (spec.targets == TargetKind::kCarry)
-        t.object_target.position.z() = grasped_object_.position.z() + c.lift_height;
       t.grasp_count = grasp_targets(c, task_.variant, h, t.object_target, GraspPose::kContact, t.grasp);
       break;
     case TargetKind::kRelease:

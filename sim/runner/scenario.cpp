@@ -229,6 +229,7 @@ void parse_carry(Section c, Scenario& sc) {
   }
   cs.carry_distance = c.number("carry_distance", cs.carry_distance, Range::non_negative(kMaxDistance));
   cs.hand_orientation = c.choice("hand_targets", "pose", {"pose", "position"}) == "pose";
+  cs.hold_hand_height = c.boolean("hold_height", cs.hold_hand_height);
   if (c.has("fsm")) {
     Section f(c.get("fsm"), "controller.carry.fsm");
     FsmSettings& fs = cs.fsm;

@@ -13,6 +13,9 @@
 # - follower B across its heading 10 N s/m (along it the default 200): with 200 the follower
 #   pinned the ZMP at the inner sole edges and fell on its second or third step even behind a
 #   partner who stood still.
+# - hold_height: the carry holds the hand at the height the lift left it (with the arm held only
+#   by the posture the hand rose 0.80 -> 0.86 m with the leaning torso, the wrist load grew from
+#   the 29 N share to 90 N and the robot fell).
 # - an operator place: the firmware's odometry under-reads the follower's walk (1.7 of 2.6 m),
 #   so a mission distance would end the carry late or never.
 name: carry_bucket
@@ -26,6 +29,7 @@ controller:
     case: bucket
     role: follower
     carry_distance: 0
+    hold_height: true
     fsm: {approach_gain: 1.0}
     commands:
       - {t: 2.0, request: start}
