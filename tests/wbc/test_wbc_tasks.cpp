@@ -157,3 +157,29 @@ TEST(WbcTasks, HeldObjectStepIsCriticallyDampedAndTheGraspKeepsItsShape) {
   // Hold constraints (Sect. 4.3.5): the hands moved together (relative acceleration zero each tick).
   EXPECT_LT((kin.d.opf[kRightHand] - kin.d.opf[kLeftHand] - gap0).norm(), 1e-4);
 }
+
+TEST(WbcTasks, WalkingHoldServoesTheObjectHeightAloneAndOnlyWhenAsked) {
+  // hold_DS (eq. 49: CoM, torso, posture) has no object task; with References::object_height its
+  // one height row brings the object frame to the target's height, and the target's horizontal
+  // position plays no part (the same motion with or without a 5 cm offset in x).
+  auto run = [&](const Vec3& offset, bool height, Vec3& moved) {
+    Rig rig(isolated(1000, 100, 0, 0, 1000, 1.0));
+    ASSERT_EQ(rig.wbc->set_state(WbcState::kHoldDoubleSupport), Status::kOk);
+    Kin kin;
+    kin.at(rig.model, rig.q0);
+    const Vec3 p0 = kin.d.opf[kRightHand] + kin.d.oRf[kRightHand] * rig.wbc->settings().object_p;
+    rig.ref.object.p += offset;
+    rig.ref.object_height = height;
+    for (int k = 0; k < 400; ++k) ASSERT_EQ(rig.wbc->update(rig.ref).status, WbcStatus::kOk) << k;
+    kin.at(rig.model, rig.wbc->output().q);
+    moved = kin.d.opf[kRightHand] + kin.d.oRf[kRightHand] * rig.wbc->settings().object_p - p0;
+  };
+  const double dz = 0.03;
+  Vec3 without, with, with_x;
+  run(Vec3(0.05, 0.0, dz), false, without);
+  run(Vec3(0.0, 0.0, dz), true, with);
+  run(Vec3(0.05, 0.0, dz), true, with_x);
+  EXPECT_LT(without.norm(), 0.002);         // eq. 49 as written: the object is not servoed
+  EXPECT_NEAR(with.z(), dz, 0.1 * dz);      // 2 s at K = 50: within 10 % of the 3 cm
+  EXPECT_LT((with_x - with).norm(), 1e-9);  // the target's x offset is not pursued
+}
