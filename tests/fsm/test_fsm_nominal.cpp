@@ -167,4 +167,52 @@ TEST(NominalRun, WalkToObjectEndsAtTheStanceTarget) {
   EXPECT_EQ(in.support, wpg::SupportPhase::kDoubleSupport);
 }
 
+// The place (hand-borne case): its set point lies place_depth below the height the lift started
+// from, so that the floor stops the object. Once the floor carries it (the wrists unloaded, the
+// object at the floor) the set point stays where the object is; while the wrists still carry the
+// load, it is the deep one.
+TEST(NominalRun, PlaceSetPointStopsWhereTheSupportCarriesTheObject) {
+  const FsmSettings settings{};
+  for (bool floor_takes_load : {true, false}) {
+    const CarryTask task = default_task(CaseId::kBucket);
+    Fsm fsm;
+    ASSERT_EQ(fsm.configure(settings, task), Status::kOk);
+    const ObjectPose rest = resting_object(CaseId::kBucket);
+    Plant plant(task, rest);
+    const double floor = rest.position.z();
+    bool on_floor = false, released = false;
+    int floor_ticks = 0;
+    double deepest = 1e9, last_target = 0.0;
+    for (int k = 0; k < 40000 && !released; ++k) {
+      const FsmOutput& out = fsm.step(plant.inputs());
+      if (out.state == State::kRelease) released = true;
+      if (out.state == State::kPlace && on_floor) {
+        deepest = std::fmin(deepest, out.object_target.position.z());
+        last_target = out.object_target.position.z();
+      }
+      if (out.state == State::kPlace && fsm.ticks_in_state(out.tick) > 4000) break;  // stuck: 20 s
+      plant.advance(out);
+      FsmInputs& in = plant.inputs();
+      if (out.state == State::kPlace && in.object.position.z() <= floor) {
+        in.object.position.z() = floor;  // the floor stops the object
+        on_floor = true;
+        // Hung up (!floor_takes_load): the wrists keep the plant script's share of the weight.
+        if (floor_takes_load) {
+          for (Eigen::Vector3d& f : in.wrist_force) f.setZero();
+        }
+        // The robot still moves for 0.5 s on the floor (not quasi-static): the place goes on.
+        if (++floor_ticks <= 100) in.com_vel = Eigen::Vector3d(2.0 * settings.quasi_static_com_speed, 0.0, 0.0);
+      }
+    }
+    ASSERT_TRUE(on_floor) << floor_takes_load;
+    if (floor_takes_load) {
+      EXPECT_TRUE(released);
+      EXPECT_NEAR(deepest, floor, 1e-9);  // never driven below the floor once it carried the object
+    } else {
+      EXPECT_FALSE(released);  // the placed guard wants the wrists unloaded
+      EXPECT_NEAR(last_target, floor - settings.place_depth, 1e-9);
+    }
+  }
+}
+
 }  // namespace
