@@ -384,3 +384,64 @@ TEST(WpgWalk, ZmpKeepsTheDefaultSafetyMarginInsideTheSoles) {
     std::printf("%s: ZMP (applied wrench) >= %.4f m inside the soles\n", w::to_string(mode), sole_min);
   }
 }
+
+TEST(WpgWalk, FollowerDampingAcrossTheHeadingLetsTheSwayFollowTheLipm) {
+  // Settings::imp_damping_across (docs/wpg.md "Follower across its heading"): the row across the
+  // heading uses it in place of imp_damping. Following a 20 N forward pull, with B = 200 across the
+  // per-sample rows of eq. 18 hold the gait's lateral sway small and the ZMP near the inner sole
+  // edges; with 10 across the CoM sways more and the ZMP sits farther inside the soles. The row
+  // along the heading is the same: the forward speed does not change.
+  struct Figures {
+    double sway, margin, vx;
+  };
+  auto run = [](double across) {
+    wt::WalkScenario sc;
+    sc.settings = w::Settings<double>::for_mode(w::Mode::kFollower);
+    sc.settings.imp_damping_across = across;
+    sc.duration_s = 20.0;
+    sc.velocity.setZero();
+    sc.wrench = [](double, Eigen::Vector3d& f, Eigen::Vector3d&) { f = Eigen::Vector3d(20.0, 0, 0); };
+    const wt::WalkLog log = wt::run_walk(sc, generator());
+    EXPECT_EQ(log.init_status, w::WpgStatus::kOk);
+    for (const auto& p : log.plans) EXPECT_EQ(p.status, w::WpgStatus::kOk);
+    Figures fig{0.0, 0.0, 0.0};
+    double lo = 1e9, hi = -1e9, sum = 0.0;
+    int n = 0;
+    for (std::size_t k = static_cast<std::size_t>(8.0 / 0.005); k < log.samples.size(); ++k) {
+      const auto& s = log.samples[k];
+      // Lateral sway about the CoM's mean path (world y: the heading is +x).
+      lo = std::min(lo, s.ref.com_pos.y());
+      hi = std::max(hi, s.ref.com_pos.y());
+      if (s.ref.phase != w::SupportPhase::kDoubleSupport) {
+        sum += s.sole_margin_applied;
+        ++n;
+      }
+    }
+    fig.sway = hi - lo;
+    fig.margin = n > 0 ? sum / n : 0.0;
+    const auto& a = log.samples[static_cast<std::size_t>(8.0 / 0.005)].ref;
+    const auto& b = log.samples.back().ref;
+    fig.vx = (b.com_pos.x() - a.com_pos.x()) / (1e-6 * static_cast<double>(b.stamp_us - a.stamp_us));
+    return fig;
+  };
+  const Figures off = run(-1.0), on = run(10.0);
+  std::printf("B across off: sway %.4f m, SS ZMP sole margin %.4f m, vx %.4f m/s; 10: %.4f, %.4f, %.4f\n", off.sway,
+              off.margin, off.vx, on.sway, on.margin, on.vx);
+  EXPECT_GT(on.sway, off.sway);
+  EXPECT_GT(on.margin, 2.0 * off.margin);  // measured 11.5 -> 32.7 mm of the 40 mm half width
+  EXPECT_NEAR(on.vx, off.vx, 0.1 * std::abs(off.vx));
+}
+
+TEST(WpgWalk, FollowerDampingAcrossIsValidatedAndRetuned) {
+  w::Settings<double> s = w::Settings<double>::for_mode(w::Mode::kFollower);
+  EXPECT_TRUE(s.validate());  // default: off (-1)
+  for (double bad : {0.0, std::nan(""), 1e7}) {
+    s.imp_damping_across = bad;
+    EXPECT_FALSE(s.validate()) << bad;
+  }
+  s.imp_damping_across = 10.0;
+  EXPECT_TRUE(s.validate());
+  w::Settings<double> to = w::Settings<double>::for_mode(w::Mode::kFollower);
+  w::copy_tunables(to, s);
+  EXPECT_EQ(to.imp_damping_across, 10.0);
+}
