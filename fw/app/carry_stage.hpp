@@ -310,8 +310,6 @@ class CarryStage {
       manip.grasp[kBodySlot].p = body_p_.template cast<S>();
       manip.grasp[kBodySlot].R = body_R_.template cast<S>();
     }
-    // Object frame o of the WBC = the anchor grasp frame (slot 0, robot_default_settings): its
-    // set point is where the anchor is when the object is at the FSM's o_des.
     // The carry's walking holds (eq. 49-50) servo the anchor hand's height alone, at the height
     // the lift left it (carry_hand_z_): with the arms held only by the posture, the hand rose
     // with the torso (the waist leaning back to move the CoM against the load), took the
@@ -325,6 +323,8 @@ class CarryStage {
       return;
     }
     manip.object_height = false;
+    // Object frame o of the WBC = the anchor grasp frame (slot 0, robot_default_settings): its
+    // set point is where the anchor is when the object is at the FSM's o_des.
     if (o.object_target_valid && rel_valid_) {
       const Eigen::Isometry3d O = pose_of(o.object_target);
       const Eigen::Isometry3d H = O * rel_.inverse();

@@ -19,7 +19,7 @@
 # - an operator place: the firmware's odometry under-reads the follower's walk (1.7 of 2.6 m),
 #   so a mission distance would end the carry late or never.
 name: carry_bucket
-description: "carrying FSM, bucket (near, side-side, right hand), robot following the partner 2.7 m; operator place, release"
+description: "carrying FSM, bucket (near, side-side, right hand), robot following the partner 2.6 m; operator place, release"
 duration: 75.0
 controller:
   kind: firmware
