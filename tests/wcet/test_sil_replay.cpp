@@ -2,6 +2,7 @@
 // sends equal the recorded ones byte for byte, the schedule equals the recorded one, and the final
 // state equals the SIL run's own (the oracle is the closed-loop run, not the replay).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
@@ -19,7 +20,23 @@ using namespace cocarry::sim;
 
 namespace {
 
-std::string temp_path(const char* name) { return std::string(::testing::TempDir()) + "/" + name; }
+// Per process: two runs of this test on one machine (two checkouts) must not share recordings.
+// Every path handed out is removed when the test program ends (RemoveRecordings).
+std::vector<std::string>& temp_paths() {
+  static std::vector<std::string> paths;
+  return paths;
+}
+std::string temp_path(const char* name) {
+  temp_paths().push_back(std::string(::testing::TempDir()) + "/sil_replay_" + std::to_string(getpid()) + "_" + name);
+  return temp_paths().back();
+}
+class RemoveRecordings : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    for (const std::string& p : temp_paths()) std::remove(p.c_str());
+  }
+};
+const ::testing::Environment* const kRemoveRecordings = ::testing::AddGlobalTestEnvironment(new RemoveRecordings);
 
 struct Recorded {
   std::unique_ptr<Runner> runner;
@@ -41,6 +58,17 @@ Recorded record_run(const std::string& scenario, double duration, const std::str
   r.summary = r.runner->run(RunOptions{}, nullptr);
   EXPECT_TRUE(r.runner->finish_recording(err)) << err;
   return r;
+}
+
+// Task runs the recorded run's executive skipped (kKeepPreviousPlan after an overrun). The runner
+// times its lockstep tasks on the thread's CPU clock, which a VM stall on a loaded machine
+// inflates; the replay's simulated clock never overruns, so such a recording is not reproducible
+// by design (sil_replay.hpp): the replay must then report the schedule difference, and the
+// bit-exact comparison does not apply.
+unsigned long skipped_runs(const RunSummary& s) {
+  unsigned long n = 0;
+  for (const TaskTiming& t : s.tasks) n += t.skipped;
+  return n;
 }
 
 std::unique_ptr<SilReplay> replay_all(const std::string& path) {
@@ -122,6 +150,10 @@ TEST(SilReplay, StandPushReplaysBitExact) {
   EXPECT_EQ(r.summary.allocations_after_init, 0) << "recording must not allocate inside the firmware's tasks";
   auto rp = replay_all(path);
   ASSERT_TRUE(rp);
+  if (const unsigned long n = skipped_runs(r.summary); n > 0) {
+    EXPECT_GT(rp->check().schedule_mismatches, 0u) << "the replay did not see the recorded run's skipped tasks";
+    GTEST_SKIP() << "the recorded run skipped " << n << " task runs after CPU-time overruns (a VM stall)";
+  }
   EXPECT_TRUE(rp->check().exact()) << rp->check().message << " mismatches " << rp->check().frame_mismatches;
   EXPECT_EQ(rp->ticks(), 600u);
   // Every tick with a command wrote one frame per bus joint (32 controlled + held fingers).
@@ -136,7 +168,13 @@ TEST(SilReplay, CarryTableWithPerceptionAndOperatorRequestsReplaysBitExact) {
   ASSERT_TRUE(r.runner);
   auto rp = replay_all(path);
   ASSERT_TRUE(rp);
-  EXPECT_TRUE(rp->check().exact()) << rp->check().message;
+  if (const unsigned long n = skipped_runs(r.summary); n > 0) {
+    EXPECT_GT(rp->check().schedule_mismatches, 0u) << "the replay did not see the recorded run's skipped tasks";
+    GTEST_SKIP() << "the recorded run skipped " << n << " task runs after CPU-time overruns (a VM stall)";
+  }
+  EXPECT_TRUE(rp->check().exact()) << rp->check().message << " frame mismatches " << rp->check().frame_mismatches
+                                   << " schedule mismatches " << rp->check().schedule_mismatches << " from tick "
+                                   << rp->check().first_mismatch_tick;
   EXPECT_EQ(rp->ticks(), 800u);
   EXPECT_EQ(r.runner->firmware()->app().carry().output().state, rp->app().carry().output().state);
   EXPECT_TRUE(rp->app().carry().enabled());
