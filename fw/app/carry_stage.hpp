@@ -214,7 +214,7 @@ class CarryStage {
     after_step(o);
     posture_changed_ = false;
     if (o.state_changed && o.state == fsm::State::kCarry) {
-      carry_hand_z_ = hand_p_[0].z();  // where the lift left the anchor hand (model state)
+      carry_anchor_z_ = anchor_p().z();  // where the lift left the anchor (model state)
       // The upper body holds where the lift left it, stiffly (walking subtasks: no hand task; the
       // waist bent forward for the reach and, pulled back to q0, raised the held hands).
       for (int k = 0; k < kArmJoints; ++k) {
@@ -321,16 +321,17 @@ class CarryStage {
       manip.grasp[kBodySlot].p = body_p_.template cast<S>();
       manip.grasp[kBodySlot].R = body_R_.template cast<S>();
     }
-    // The carry's walking holds (eq. 49-50) servo the anchor hand's height alone, at the height
-    // the lift left it (carry_hand_z_): with the arms held only by the posture, the hand rose
+    // The carry's walking holds (eq. 49-50) servo the anchor's height alone (the WBC's object frame: the right hand, or the body frame of a grasp without hands), at the height
+    // the lift left it (carry_anchor_z_): with the arms held only by the posture, the hand rose
     // with the torso (the waist leaning back to move the CoM against the load), took the
     // partner's share of the weight and leaned further (SIL, bucket: 0.80 -> 0.86 m, 29 -> 90 N).
     // On the hand, not on the object frame: a set point on O turned with the object's tilt
     // swings the hand by the lever to O (stretcher: 1 m; +-1.5 cm at the hands).
     if (settings_.hold_hand_height && o.state == fsm::State::kCarry && rel_valid_) {
       manip.object_height = true;
-      manip.object.p = Vec3(static_cast<S>(hand_p_[0].x()), static_cast<S>(hand_p_[0].y()), static_cast<S>(carry_hand_z_));
-      manip.object.R = hand_R_[0].template cast<S>();
+      const Eigen::Vector3d& a = anchor_p();
+      manip.object.p = Vec3(static_cast<S>(a.x()), static_cast<S>(a.y()), static_cast<S>(carry_anchor_z_));
+      manip.object.R = anchor_R().template cast<S>();
       return;
     }
     manip.object_height = false;
@@ -546,7 +547,7 @@ class CarryStage {
   JointVector q0_posture_ = JointVector::Zero(), posture_ = JointVector::Zero();
   JointVector posture_weight_ = JointVector::Ones();
   bool posture_changed_ = false;
-  double carry_hand_z_ = 0.0;  ///< [m] the anchor hand's height at the start of the carry (its set point)
+  double carry_anchor_z_ = 0.0;  ///< [m] the anchor's height at the start of the carry (its set point)
 };
 
 }  // namespace cocarry::app
