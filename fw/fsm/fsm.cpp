@@ -8,6 +8,10 @@
 namespace cocarry::fsm {
 namespace {
 
+// The place's deep set point: place_depth below the height the object was lifted from, so that
+// the support, not the set point, stops it.
+double deep_place_z(const ObjectPose& grasped, const FsmSettings& s) noexcept { return grasped.position.z() - s.place_depth; }
+
 // The approach turns to the stance's heading for its last steps: within this many position
 // tolerances of the stance (0.15 m with the default 0.05 m).
 constexpr double kApproachTurnFactor = 3.0;
@@ -99,7 +103,7 @@ void Fsm::stop_place_on_support(const FsmInputs& in, const CarryCase& c) noexcep
   const double above = in.object.position.z() - grasped_object_.position.z();
   const bool supported = load <= settings_.placed_max_load && above <= settings_.place_tolerance;
   if (supported && !place_set_down_) place_target_.position.z() = in.object.position.z();
-  if (!supported) place_target_.position.z() = grasped_object_.position.z() - settings_.place_depth;
+  if (!supported) place_target_.position.z() = deep_place_z(grasped_object_, settings_);
   place_set_down_ = supported;
 }
 
@@ -125,7 +129,7 @@ void Fsm::enter(State to, Guard guard, const FsmInputs& in) noexcept {
     case State::kPlace:
       // Where the object is now, just below the height it was lifted from (the support stops it).
       place_target_ = in.object;
-      place_target_.position.z() = grasped_object_.position.z() - settings_.place_depth;
+      place_target_.position.z() = deep_place_z(grasped_object_, settings_);
       place_set_down_ = false;
       break;
     case State::kRelease:
