@@ -42,6 +42,7 @@ cocarry_host_library(cocarry_sil_record SOURCES
 cocarry_host_library(cocarry_sim_runner SOURCES
   runner/scenario.cpp
   runner/scenario_list.cpp
+  runner/object_support.cpp
   runner/runner.cpp
   runner/runner_frames.cpp
   runner/run_log.cpp

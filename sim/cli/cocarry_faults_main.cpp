@@ -33,13 +33,14 @@ constexpr SubsetRow kShort[] = {
 
 void print_usage(std::ostream& o) {
   o << "usage: cocarry-faults --out DIR [--subset short|all] [--scenario NAME|PATH]... [--fault NAME]...\n"
-       "                      [--phase walk|grasp|lift|carry|place]... [--settle S] [--quiet] [--list]\n"
+       "                      [--phase walk|grasp|lift|carry|place]... [--settle S] [--log DIR] [--quiet] [--list]\n"
        "  --out DIR       output folder: faults.md, faults.json\n"
        "  --subset        short: the CI rows; all (default): the whole matrix\n"
        "  --scenario      a carrying scenario (a name in sim/scenarios or a path; default: carry_stretcher, carry_table)\n"
        "  --fault         a fault of the table (default: every fault); --list prints them\n"
        "  --phase         an injection phase (default: every phase)\n"
        "  --settle S      seconds the run goes on after the fault's window, in (0, 60] (default 3)\n"
+       "  --log DIR       each row's run log as DIR/<scenario>_<fault>_<phase>.csv (columns: docs/sim.md)\n"
        "exit status: 0 every row passes, 1 a row failed, 2 bad usage, 3 cannot write the output\n";
 }
 
@@ -103,6 +104,9 @@ int main(int argc, char** argv) {
       phases.push_back(p);
     } else if (a == "--settle") {
       if (!o.number(a, hio::Range::positive(60), opt.settle_s)) return usage_error(o.error());
+    } else if (a == "--log") {
+      if (!o.value(a, opt.log_dir)) return usage_error(o.error());
+      if (opt.log_dir.empty()) return usage_error("--log: empty folder name");
     } else if (a == "--quiet") {
       quiet = true;
     } else {
@@ -114,6 +118,10 @@ int main(int argc, char** argv) {
   std::string error;
   if (!hio::prepare_output_dir(out_dir, error)) {
     std::cerr << "cocarry-faults: --out " << error << "\n";
+    return kExitOutput;
+  }
+  if (!opt.log_dir.empty() && !hio::prepare_output_dir(opt.log_dir, error)) {
+    std::cerr << "cocarry-faults: --log " << error << "\n";
     return kExitOutput;
   }
 

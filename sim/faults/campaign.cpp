@@ -106,6 +106,13 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
   int last_state = -1;
   double above_s = 0, above_max_s = 0;
   const double window = std::min(f.duration_s, o.open_window_s);
+  // A let-go over a stand: the stand may take the partner's share, and then nothing changes at the
+  // robot's wrists (docs/faults.md). The plant's truth: the partner's vertical force just before,
+  // the stands' force on the object before and over the last second of the row.
+  const bool let_go_row = f.kind == Kind::kPartnerLetGo;
+  double& partner_fz0 = row.partner_share_N;
+  double support0 = 0, support_sum = 0;
+  long support_n = 0;
 
   sim::RunOptions ro;
   ro.stop_when = [&](double t) {
@@ -128,8 +135,14 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
       overruns0 = ex.perf(task).overruns();
       skipped0 = ex.skipped(task);
       for (int i = 0; i < 3; ++i) hext0[i] = rec.h_ext[i];
+      if (let_go_row && rn.human() != nullptr) partner_fz0 = rn.human()->last_wrench().f.z();
+      if (let_go_row) support0 = rn.object_support_force();
     }
     inj.tick();
+    if (let_go_row && row.t_inject >= 0 && t >= t_stop - 1.0) {
+      support_sum += rn.object_support_force();
+      ++support_n;
+    }
     if (row.t_inject >= 0) {
       if (rn.fsm_state() != last_state && rn.fsm_state() >= 0) {
         if (last_state >= 0) {
@@ -159,8 +172,17 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
     return t >= t_stop;
   };
   const auto wall0 = std::chrono::steady_clock::now();
-  const sim::RunSummary sum = rn.run(ro, nullptr);
+  sim::RunLog log;
+  const sim::RunSummary sum = rn.run(ro, o.log_dir.empty() ? nullptr : &log);
   row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (!o.log_dir.empty()) {
+    const std::string path = o.log_dir + "/" + row.scenario + "_" + row.fault + "_" + row.phase + ".csv";
+    if (log.write_csv(path)) {
+      row.log_path = path;
+    } else {
+      row.checks.push_back({"log", false, "cannot write " + path});
+    }
+  }
   row.t_end = sum.duration;
   row.reached = row.t_inject >= 0;
   if (!row.reached) {
@@ -239,7 +261,22 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
       how = "no firmware signal (outcome checks only)";
       break;
   }
+  // The stand took at least half the partner's share: the robot's load did not change, nothing to detect.
+  row.support_gain_N = let_go_row ? (support_n > 0 ? support_sum / double(support_n) : 0.0) - support0 : 0.0;
+  const double support_gain = row.support_gain_N;
+  const bool absorbed = let_go_row && partner_fz0 > 0 && support_gain >= 0.5 * partner_fz0;
+  if (absorbed) {
+    const bool quiet = row.fault_taken.empty() || row.fault_taken == fsm::to_string(f.fsm_fault);
+    row.checks.push_back({"detected", true,
+                          fmt("absorbed: a stand took %.1f N of the partner's %.1f N, no load change at the wrists", support_gain,
+                              partner_fz0)});
+    row.checks.push_back({"transition", quiet && !safe_stop_after,
+                          row.fault_taken.empty() ? "none needed (absorbed by the stand)" : "took " + row.fault_taken});
+    return row;
+  }
   row.checks.push_back({"detected", detected, std::string(to_string(f.detect)) + ": " + how});
+  if (let_go_row)
+    row.checks.back().detail += fmt(" (partner %.1f N up before; stands +%.1f N after)", partner_fz0, support_gain);
 
   // The declared transition (the FSM's own table gives the destination).
   if (f.fsm_fault == fsm::Fault::kNone) {
@@ -310,6 +347,8 @@ std::string to_json(const std::vector<RowResult>& rows, const CampaignOptions& o
       << ", \"fault_taken\": " << hio::json_string(r.fault_taken) << ", \"fault_from\": " << hio::json_string(r.fault_from)
       << ", \"fault_to\": " << hio::json_string(r.fault_to) << ", \"fault_tick\": " << r.fault_tick
       << ", \"states_after\": " << hio::json_string(r.states_after)
+      << ", \"partner_share_N\": " << hio::json_number(r.partner_share_N, "%.2f")
+      << ", \"support_gain_N\": " << hio::json_number(r.support_gain_N, "%.2f")
       << ", \"wall_s\": " << hio::json_number(r.wall_s, "%.2f") << ", \"checks\": {";
     for (std::size_t k = 0; k < r.checks.size(); ++k)
       j << (k ? ", " : "") << hio::json_string(r.checks[k].name) << ": {\"pass\": " << (r.checks[k].pass ? "true" : "false")

@@ -24,6 +24,7 @@ struct CampaignOptions {
   double open_window_s = 2.0;  ///< [s] the window of an open-ended fault (a let-go, a dead driver) for the stop
   std::uint64_t seed = 16;
   ForceLimits force;
+  std::string log_dir;  ///< non-empty: each row's run log (docs/sim.md's columns) as LOG_DIR/<scenario>_<fault>_<phase>.csv
 };
 
 /// Injection offset after the trigger state's entry [s] (the robot is doing that phase's work).
@@ -49,6 +50,10 @@ struct RowResult {
   std::uint64_t fault_tick = 0;
   std::string states_after;    ///< FSM states entered after the injection: "lift 14.20, carry 15.01"
   double wall_s = 0;
+  std::string log_path;        ///< the row's CSV log ("" none asked)
+  // A let-go row (plant truth): the partner's vertical force on the object just before it, and
+  // how much the stands' force on the object rose (the last second of the row against the injection).
+  double partner_share_N = 0, support_gain_N = 0;
   bool pass() const;
 };
 

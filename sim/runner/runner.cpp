@@ -11,6 +11,7 @@
 
 #include "fw/model/robot.hpp"
 #include "fw/wbc/robot_wbc.hpp"
+#include "sim/runner/object_support.hpp"
 #include "sim/runner/palm.hpp"
 #include "toolchain/common/host_io.hpp"
 
@@ -361,6 +362,11 @@ void Runner::plant_frame(sil::PlantPort& port) {
   if (hooks_) hooks_->sensors(sens_);
   port.send_sensors(sens_);
   if (frame_hooks) hooks_->sensor_frames(link_.to_controller());
+}
+
+double Runner::object_support_force() {
+  if (!object_) return 0.0;
+  return fixture_support_force(plant_->world(), object_->body(), stands_, plant_->settings().dt);
 }
 
 void Runner::partner_let_go() {

@@ -207,6 +207,8 @@ class Runner {
   /// The partner lets go of its end now (carrying-FSM runs with a scripted partner).
   void partner_let_go();
   bool partner_gripping() const { return partner_gripping_ && !partner_done_; }
+  /// [N] the stands' normal force on the object in the last plant step (0: none touches it).
+  double object_support_force();
   const RobotDescription& description() const { return desc_; }
   /// Firmware runs: record the firmware's inputs of every tick to `path` (sil_recorder.hpp)
   /// from now on; the file is completed by run(). false with a message when it cannot be created.

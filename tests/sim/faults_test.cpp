@@ -3,9 +3,12 @@
 // cannot fail would show here).
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 
 #include "sim/faults/campaign.hpp"
+#include "sim/runner/runner.hpp"
+#include "sim/runner/scenario.hpp"
 
 namespace cocarry::faults {
 namespace {
@@ -85,6 +88,43 @@ TEST(Faults, WristDropoutDuringTheLiftHoldsTheObject) {
 TEST(Faults, AOneFrameWristSpikeDuringTheSqueezeChangesNothing) {
   const RowResult r = run_row(scenario("carry_stretcher"), *find_fault("ft_spike_+500N"), Phase::kGrasp, CampaignOptions{});
   ASSERT_TRUE(r.reached);
+  for (const Check& c : r.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
+}
+
+// The stands' force on the object (the plant truth the let-go rows use) is its weight while it
+// rests on the bench before anyone touches it: m g from Bullet's contact impulses.
+TEST(Faults, ObjectSupportForceIsTheWeightOnTheBench) {
+  std::string error;
+  sim::Scenario sc;
+  ASSERT_TRUE(sim::load_scenario(scenario("carry_stretcher"), sc, error)) << error;
+  std::unique_ptr<sim::Runner> rn = sim::Runner::create(sc, error);
+  ASSERT_TRUE(rn) << error;
+  for (int k = 0; k < 100; ++k) rn->tick();  // 0.5 s: the robot ramps, far from the stretcher
+  const double weight = sc.object.mass * 9.81;
+  EXPECT_NEAR(rn->object_support_force(), weight, 0.05 * weight);
+}
+
+// A let-go over the bench (the stretcher rides 2-5 cm above a bench along its whole path): the
+// bench takes the partner's share, the robot's wrists see no change; the row says so and checks
+// the outcome only. Vertical balance: the bench's gain is the partner's share.
+TEST(Faults, ALetGoOverTheBenchIsAbsorbedByIt) {
+  const RowResult r = run_row(scenario("carry_stretcher"), *find_fault("partner_lets_go"), Phase::kLift, quick());
+  ASSERT_TRUE(r.reached);
+  EXPECT_GT(r.partner_share_N, 5.0);
+  EXPECT_NEAR(r.support_gain_N, r.partner_share_N, 0.3 * r.partner_share_N);
+  const Check* d = find(r, "detected");
+  ASSERT_NE(d, nullptr);
+  EXPECT_NE(d->detail.find("absorbed"), std::string::npos) << d->detail;
+  for (const Check& c : r.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
+}
+
+// The table has nothing under its far end: the let-go unloads the wrists and the FSM takes
+// partner_let_go to safe_hold.
+TEST(Faults, ALetGoInTheOpenIsDetected) {
+  const RowResult r = run_row(scenario("carry_table"), *find_fault("partner_lets_go"), Phase::kCarry, quick());
+  ASSERT_TRUE(r.reached);
+  EXPECT_LT(r.support_gain_N, 0.1 * r.partner_share_N);
+  EXPECT_EQ(r.fault_taken, "partner_let_go");
   for (const Check& c : r.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
 }
 
