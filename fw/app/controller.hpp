@@ -167,6 +167,7 @@ class Controller {
   const AppSettings<S>& settings() const { return settings_; }
   const estim::RobotStateEstimate<S>& estimate() const { return estimator_.output(); }
   const wbc::TickOutput<S>& tick_output() const { return tick_.output(); }
+  const wbc::WholeBodyTick<S>& whole_body_tick() const { return tick_; }
   const wpg::WpgReference<S>& reference() const { return ref_; }
   const WalkingStage<S>& walking() const { return walking_; }
   WalkingStage<S>& walking() { return walking_; }
@@ -190,8 +191,11 @@ class Controller {
     wpg::Settings<S> wpg;
     wbc::StabilizerSettings<S> stabilizer;
     ModeLimits limits;
+    int wbc_max_iterations;
   };
-  Tunables tunables() const { return {settings_.wpg, settings_.tick.stabilizer, settings_.mode_limits}; }
+  Tunables tunables() const {
+    return {settings_.wpg, settings_.tick.stabilizer, settings_.mode_limits, settings_.tick.wbc.qp.max_iterations};
+  }
   // Out of line: the copies of the settings it prepares stay off the whole-body task's frame.
   __attribute__((noinline)) void apply_pending_parameters();
   static void write_parameter(Tunables& s, ParamId id, double value);

@@ -20,6 +20,8 @@ void Controller<Board, S>::write_parameter(Tunables& s, ParamId id, double value
     case ParamId::kMaxYawRate: s.limits.max_yaw_rate = value; break;
     case ParamId::kDcmGain: s.stabilizer.dcm_gain = v; break;
     case ParamId::kZmpGain: s.stabilizer.zmp_gain = v; break;
+    case ParamId::kWbcMaxIterations: s.wbc_max_iterations = static_cast<int>(value); break;
+    case ParamId::kWpgMaxIterations: s.wpg.qp_max_iterations = static_cast<int>(value); break;
     case ParamId::kCount: break;
   }
 }
@@ -38,6 +40,8 @@ double Controller<Board, S>::parameter(ParamId id) const {
     case ParamId::kMaxYawRate: return s.mode_limits.max_yaw_rate;
     case ParamId::kDcmGain: return static_cast<double>(s.tick.stabilizer.dcm_gain);
     case ParamId::kZmpGain: return static_cast<double>(s.tick.stabilizer.zmp_gain);
+    case ParamId::kWbcMaxIterations: return static_cast<double>(s.tick.wbc.qp.max_iterations);
+    case ParamId::kWpgMaxIterations: return static_cast<double>(s.wpg.qp_max_iterations);
     case ParamId::kCount: break;
   }
   return 0.0;
@@ -74,7 +78,7 @@ Status Controller<Board, S>::set_parameter(ParamId id, double value) {
 template <class Board, typename S>
 void Controller<Board, S>::apply_pending_parameters() {
   params_pending_ = false;
-  bool walking = false, stabilizer = false;
+  bool walking = false, stabilizer = false, whole_body = false;
   Tunables next = tunables();
   std::uint32_t n = 0;
   for (int i = 0; i < kParamCount; ++i) {
@@ -83,6 +87,7 @@ void Controller<Board, S>::apply_pending_parameters() {
     write_parameter(next, static_cast<ParamId>(i), param_value_[i]);
     walking = walking || kParamSpecs[i].scope == ParamScope::kWalking;
     stabilizer = stabilizer || kParamSpecs[i].scope == ParamScope::kStabilizer;
+    whole_body = whole_body || kParamSpecs[i].scope == ParamScope::kWholeBody;
     ++n;
   }
   if (n == 0) return;
@@ -90,8 +95,10 @@ void Controller<Board, S>::apply_pending_parameters() {
   // The ranges of parameters.hpp keep both calls valid; a refusal keeps every value in force.
   if (walking && phase_ == Phase::kActive && walking_.retune(next.wpg) != wpg::WpgStatus::kOk) return;
   if (stabilizer && !ok(tick_.stabilizer().retune(next.stabilizer))) return;
+  if (whole_body && !ok(tick_.controller().retune_iterations(next.wbc_max_iterations))) return;
   settings_.wpg = next.wpg;
   settings_.tick.stabilizer = next.stabilizer;
+  settings_.tick.wbc.qp.max_iterations = next.wbc_max_iterations;
   param_revision_ += n;
 }
 

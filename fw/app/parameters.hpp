@@ -24,6 +24,8 @@ enum class ParamId : std::uint8_t {
   kMaxYawRate,          ///< leader: largest accepted |yaw rate| of a mode request [rad/s]
   kDcmGain,             ///< stabilizer k_xi: DCM error convergence rate [1/s]
   kZmpGain,             ///< stabilizer k_z: measured-ZMP error feedback [-]
+  kWbcMaxIterations,    ///< whole-body QP: cap on active-set changes per tick (integer)
+  kWpgMaxIterations,    ///< WPG MPC QP: cap on active-set changes per plan (integer)
   kCount
 };
 
@@ -34,6 +36,7 @@ enum class ParamScope : std::uint8_t {
   kWalking,     ///< the WPG's MPC (eq. 13, 17): at the first double-support tick (as a mode change)
   kStabilizer,  ///< the stabilizer's gains: at the first double-support tick
   kLimits,      ///< request validation only: at once (refused while the mode in force exceeds it)
+  kWholeBody,   ///< the whole-body QP's iteration cap: at the first double-support tick
 };
 
 struct ParamSpec {
@@ -42,12 +45,16 @@ struct ParamSpec {
   double min;
   double max;
   ParamScope scope;
+  bool integer = false;  ///< only whole numbers (an iteration count)
 };
 
 /// Ranges: what the firmware can apply safely. B below 50 N s/m lets a 20 N pull ask for more
 /// than the leader's 0.3 m/s; a margin above 0.06 / 0.03 m leaves less than 8 / 2 cm of the
 /// 0.20 x 0.08 m sole; the speed limits can only be lowered (the defaults of ModeLimits are the
-/// ceiling); the stabilizer gains within a few times their defaults (3 1/s, 0).
+/// ceiling); the stabilizer gains within a few times their defaults (3 1/s, 0). The iteration
+/// caps (1 up to their defaults, 1000 and 300) bound the solvers' time on a slower board
+/// (docs/timing.md); a low cap stops solves short, and the failure paths take over (the
+/// whole-body failure policy, the WPG's degraded plan; docs/faults.md "Solver faults").
 inline constexpr ParamSpec kParamSpecs[kParamCount] = {
     {"follow_damping_x", "N s/m", 50.0, 2000.0, ParamScope::kWalking},
     {"follow_damping_y", "N s/m", 50.0, 2000.0, ParamScope::kWalking},
@@ -59,16 +66,20 @@ inline constexpr ParamSpec kParamSpecs[kParamCount] = {
     {"max_yaw_rate", "rad/s", 0.0, 0.3, ParamScope::kLimits},
     {"dcm_gain", "1/s", 0.0, 10.0, ParamScope::kStabilizer},
     {"zmp_gain", "-", 0.0, 1.0, ParamScope::kStabilizer},
+    {"wbc_max_iterations", "-", 1.0, 1000.0, ParamScope::kWholeBody, true},
+    {"wpg_max_iterations", "-", 1.0, 300.0, ParamScope::kWalking, true},
 };
 
 constexpr bool valid_param(std::uint8_t id) { return id < static_cast<std::uint8_t>(ParamId::kCount); }
 constexpr const ParamSpec& param_spec(ParamId id) { return kParamSpecs[static_cast<int>(id)]; }
 
-/// kInvalidInput: unknown id or a non-finite value; kOutOfRange: outside [min, max].
+/// kInvalidInput: unknown id, a non-finite value or a fraction for a whole-number parameter;
+/// kOutOfRange: outside [min, max].
 inline Status check_param(ParamId id, double value) {
   if (!valid_param(static_cast<std::uint8_t>(id))) return Status::kInvalidInput;
   if (!std::isfinite(value)) return Status::kInvalidInput;
   const ParamSpec& s = param_spec(id);
+  if (s.integer && std::floor(value) != value) return Status::kInvalidInput;
   if (value < s.min || value > s.max) return Status::kOutOfRange;
   return Status::kOk;
 }

@@ -57,7 +57,10 @@ CheckResult CommandCheck::check(const cocarry_comm_Command& c, std::int64_t now_
     r.value = c.value;
     const app::ParamSpec& p = app::param_spec(r.param);
     const Status s = app::check_param(r.param, c.value);
-    if (s == Status::kInvalidInput) return refuse(Reject::kNotFinite, std::string(p.name) + " " + num(c.value));
+    if (s == Status::kInvalidInput && !std::isfinite(c.value)) {
+      return refuse(Reject::kNotFinite, std::string(p.name) + " " + num(c.value));
+    }
+    if (s == Status::kInvalidInput) return refuse(Reject::kInvalid, std::string(p.name) + " " + num(c.value) + " (a whole number)");
     if (!ok(s)) {
       return refuse(Reject::kOutOfRange, std::string(p.name) + " " + num(c.value) + " (range " + num(p.min) + " .. " +
                                              num(p.max) + " " + p.unit + ")");

@@ -107,6 +107,9 @@ class WholeBodyController {
   [[nodiscard]] Status set_state(WbcState s);
   /// Re-seeds the model state (start-up, after a fault) from a measured/estimated state.
   [[nodiscard]] Status reset_state(const ConfigVector& q, const TangentVector& v);
+  /// The QP's cap on active-set changes per tick, at run time (a bounded solve time); beyond it
+  /// the tick fails over to the failure policy. kInvalidInput (nothing changed) below 1.
+  [[nodiscard]] Status retune_iterations(int max_iterations);
   /// One 5 ms tick: assemble, solve (warm-started), integrate.
   const Output& update(const References& ref);
 

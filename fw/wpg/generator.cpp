@@ -98,7 +98,7 @@ WpgStatus Wpg<S, kMaxN>::init(const Settings<S>& settings, const FootPose<S>& le
   swing_step_ = -1;
   qp_settings_ = qp::Settings{};
   qp_settings_.warm_start = true;
-  qp_settings_.max_iterations = 300;
+  qp_settings_.max_iterations = st_.qp_max_iterations;
 
   // A plan at the given CoM state (constant jerk 0) until the first solve.
   Plan<S>& p = plans_.back();
@@ -170,6 +170,7 @@ WpgStatus Wpg<S, kMaxN>::retune(const Settings<S>& from) {
   copy_tunables(s, from);
   if (!s.validate()) return WpgStatus::kInvalidSettings;
   st_ = s;
+  qp_settings_.max_iterations = st_.qp_max_iterations;
   invalidate_slots();
   return WpgStatus::kOk;
 }

@@ -59,6 +59,9 @@ struct Settings {
   S sole_width{S(0.08)};   ///< [m]
   S margin_x{S(0.02)};     ///< security margin on the ZMP box (eq. 13), each side [m]
   S margin_y{S(0.01)};
+  /// Cap on the MPC QP's active-set changes per plan (a bounded solve time: the plan fails with
+  /// kIterationLimit beyond it and the degraded behaviour of docs/wpg.md takes over).
+  int qp_max_iterations = 300;
   S foot_separation{S(0.19)};  ///< nominal lateral distance of the sole centres [m]
   // Footstep bounds in the preceding foot's frame (eq. 15); y mirrored for a right foot.
   S step_x_min{S(-0.10)};
@@ -159,6 +162,7 @@ struct Settings {
     auto pos = [](S v) { return std::isfinite(v) && v > S(0); };
     auto nonneg = [](S v) { return std::isfinite(v) && v >= S(0); };
     if (predictor_window < 1 || predictor_window > 32) return false;
+    if (qp_max_iterations < 1) return false;
     if (!pos(mass) || !pos(com_height) || !pos(gravity)) return false;
     if (!pos(sole_length) || !pos(sole_width) || !nonneg(margin_x) || !nonneg(margin_y)) return false;
     if (S(2) * margin_x >= sole_length || S(2) * margin_y >= sole_width) return false;
@@ -190,7 +194,7 @@ struct Settings {
 };
 
 /// The run-time tunables of `from` (the follower impedance of eq. 17-19, the ZMP margins of
-/// eq. 13) copied into `to`: what Wpg::retune() changes; everything else of `to` stays.
+/// eq. 13, the MPC's iteration cap) copied into `to`: what Wpg::retune() changes; everything else of `to` stays.
 template <typename S>
 void copy_tunables(Settings<S>& to, const Settings<S>& from) {
   for (int a = 0; a < 2; ++a) {
@@ -201,6 +205,7 @@ void copy_tunables(Settings<S>& to, const Settings<S>& from) {
   to.imp_damping_across = from.imp_damping_across;
   to.margin_x = from.margin_x;
   to.margin_y = from.margin_y;
+  to.qp_max_iterations = from.qp_max_iterations;
 }
 
 }  // namespace cocarry::wpg

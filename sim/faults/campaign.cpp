@@ -103,6 +103,7 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
   unsigned long overruns0 = 0, skipped0 = 0;
   double hext0[3] = {0, 0, 0}, hext_change = 0;
   bool input_fault_seen = false, safe_stop_after = false;
+  long plan_failures = 0;  ///< ticks after the injection whose latest plan's status was not ok
   int last_state = -1;
   double above_s = 0, above_max_s = 0;
   const double window = std::min(f.duration_s, o.open_window_s);
@@ -152,6 +153,7 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
         last_state = rn.fsm_state();
       }
       input_fault_seen = input_fault_seen || rec.input_faults > 0;
+      if (rec.plan_status != static_cast<std::uint8_t>(wpg::WpgStatus::kOk)) ++plan_failures;
       hext_change = std::max(hext_change, std::hypot(rec.h_ext[0] - hext0[0], rec.h_ext[1] - hext0[1], rec.h_ext[2] - hext0[2]));
       safe_stop_after = safe_stop_after || ex.safe_stopped();
       const fsm::FaultLog& fl = app.carry().output().faults;
@@ -248,6 +250,10 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
                 double(inj.commands_refused()), double(inj.commands_accepted()));
       break;
     }
+    case Detect::kPlanFailed:
+      detected = plan_failures > 0;
+      how = fmt("%.0f ticks on a failed plan's status", double(plan_failures));
+      break;
     case Detect::kWrench:
       detected = hext_change >= kWrenchSeen;
       how = fmt("h_ext moved %.1f N", hext_change);

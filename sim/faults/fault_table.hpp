@@ -64,6 +64,9 @@ enum class Kind : std::uint8_t {
   kCommands,       ///< operator commands through fw/comm's validator into the command ring, every
                    ///< frame: `param` 0 malformed (kind out of its enum), 1 out of range (a mode at
                    ///< 5 m/s, then a NaN yaw rate), 2 a flood (magnitude stop commands per frame)
+  kSolverCap,      ///< an operator's param command (through the validator) caps the iterations of
+                   ///< solver parameter `param` (app::ParamId) at magnitude; at the window's end a
+                   ///< second one restores the value in force before
 };
 
 /// What the firmware must show (telemetry / its executive's counters) once the fault is active.
@@ -77,6 +80,7 @@ enum class Detect : std::uint8_t {
   kSkipped,        ///< the executive skipped the task's next run (kKeepPreviousPlan)
   kCommandRejected,  ///< the validator refused them (a flood: all but the rate limit's share)
   kWrench,         ///< the measured external wrench (telemetry h_ext) moves by >= kWrenchSeen
+  kPlanFailed,     ///< a WPG plan did not solve (telemetry plan_status not ok)
   kFiltered,       ///< by design below every detector (a one-frame spike): nothing may react
   kUnobservable,   ///< the firmware has no signal for it (docs/faults.md): outcome checks only
 };
@@ -92,6 +96,7 @@ constexpr const char* to_string(Detect d) {
     case Detect::kSkipped: return "task_skipped";
     case Detect::kCommandRejected: return "command_rejected";
     case Detect::kWrench: return "h_ext";
+    case Detect::kPlanFailed: return "plan_failed";
     case Detect::kFiltered: return "filtered";
     case Detect::kUnobservable: return "unobservable";
   }
@@ -114,6 +119,10 @@ struct FaultSpec {
   fsm::Fault fsm_fault;  ///< the fault transition the FSM must take; kNone: it must take none
   bool may_drop;         ///< the object may be dropped (the partner let go)
 };
+
+// app::ParamId values of the iteration caps (fw/app/parameters.hpp; checked in fault_table.cpp).
+inline constexpr int kParamWbcIterations = 10;
+inline constexpr int kParamWpgIterations = 11;
 
 // exec::TaskId values (fw/exec/frame_table.hpp; checked in fault_table.cpp).
 inline constexpr int kTaskWpg = 3;
@@ -154,6 +163,9 @@ inline constexpr FaultSpec kFaults[] = {
   {"command_out_of_range",Kind::kCommands,       0.0, 1.0,       1, nullptr, kAllPhases, Detect::kCommandRejected, fsm::Fault::kNone, false},
   {"command_flood",      Kind::kCommands,       50.0, 1.0,       2, nullptr, kAllPhases, Detect::kCommandRejected, fsm::Fault::kNone, false},
   {"partner_too_fast",   Kind::kPartnerSpeed,    0.3, 3.0,       0, nullptr, bit(Phase::kCarry), Detect::kFsmFault, fsm::Fault::kForceTooLarge, false},
+  // Solvers (an operator caps an iteration count: the real solver stops short)
+  {"wbc_iteration_cap_1", Kind::kSolverCap,      1.0, 1.0,       kParamWbcIterations, nullptr, bit(Phase::kWalk) | bit(Phase::kCarry), Detect::kFsmFault, fsm::Fault::kQpFailed, false},
+  {"wpg_iteration_cap_1", Kind::kSolverCap,      1.0, 1.0,       kParamWpgIterations, nullptr, bit(Phase::kWalk) | bit(Phase::kCarry), Detect::kPlanFailed, fsm::Fault::kNone, false},
 };
 // clang-format on
 inline constexpr std::size_t kFaultTableSize = sizeof(kFaults) / sizeof(kFaults[0]);

@@ -14,6 +14,9 @@ namespace {
 
 constexpr double kFrameSeconds = hal::kFramePeriod.seconds();
 static_assert(hal::kFramePeriod == hal::Nanoseconds::from_millis(5) && kOneFrame == 0.005, "one bus frame is 5 ms");
+static_assert(kParamWbcIterations == static_cast<int>(app::ParamId::kWbcMaxIterations) &&
+                  kParamWpgIterations == static_cast<int>(app::ParamId::kWpgMaxIterations),
+              "fault_table.hpp's parameter ids follow fw/app");
 static_assert(kTaskWpg == static_cast<int>(exec::TaskId::kWpg) && kTaskWholeBody == static_cast<int>(exec::TaskId::kWholeBody),
               "fault_table.hpp's task ids follow fw/exec");
 // A command decoded from the bus is quantised (encoder counts): a q_ref at a limit may read a few
@@ -130,8 +133,33 @@ void Injector::tick() {
     case Kind::kCommands:
       if (next_active) send_commands();
       break;
+    case Kind::kSolverCap:
+      if (r_.firmware() == nullptr) break;
+      if (next_active && !cap_sent_) {
+        cap_saved_ = r_.firmware()->app().parameter(static_cast<app::ParamId>(f_.param));
+        cap_sent_ = send_param(f_.param, f_.magnitude);
+      } else if (cap_sent_ && !next_active && !cap_restored_) {
+        cap_restored_ = send_param(f_.param, cap_saved_);
+      }
+      break;
     default: break;
   }
+}
+
+bool Injector::send_param(int id, double value) {
+  cocarry_comm_Command c{};
+  c.seq = ++seq_;
+  c.kind = static_cast<std::uint8_t>(app::CommandKind::kParam);
+  c.param = static_cast<std::uint8_t>(id);
+  c.value = value;
+  ++offered_;
+  const comm::CheckResult res = validator_.check(c, std::llround(r_.time() * 1e9));
+  if (res.reject != comm::Reject::kNone || !ok(r_.firmware()->app().commands().push(res.record))) {
+    ++refused_;
+    return false;
+  }
+  ++accepted_;
+  return true;
 }
 
 void Injector::send_commands() {

@@ -57,6 +57,8 @@ class Injector final : public sim::PlantFrameHooks {
   bool lost();
   void check_commands(const sil::PlantCommands& c);
   void send_commands();
+  /// One param command (the bridge's path: validator, then the ring); false when refused.
+  bool send_param(int id, double value);
 
   const FaultSpec& f_;
   sim::Runner& r_;
@@ -64,6 +66,8 @@ class Injector final : public sim::PlantFrameHooks {
   long frame_ = 0;  ///< plant frames so far (incremented at each frame's start)
   long start_frame_ = -1, end_frame_ = -1;
   bool partner_applied_ = false, partner_ended_ = false, time_injected_ = false;
+  bool cap_sent_ = false, cap_restored_ = false;
+  double cap_saved_ = 0.0;  ///< the parameter's value in force before the cap
   int joint_ = -1;  ///< bus index of the fault's joint
   std::uint8_t joint_address_ = 0, wrist_address_ = 0;
   sil::PlantJointCommand frozen_{};

@@ -148,7 +148,8 @@ TEST(CommandCheck, EveryParameterIsAcceptedOnItsRangeAndRefusedOutsideIt) {
     const app::ParamSpec& p = app::kParamSpecs[i];
     const auto id = static_cast<std::uint8_t>(i);
     const double span = p.max - p.min;
-    for (const double v : {p.min, p.max, 0.5 * (p.min + p.max)}) {
+    const double mid = p.integer ? std::floor(0.5 * (p.min + p.max)) : 0.5 * (p.min + p.max);
+    for (const double v : {p.min, p.max, mid}) {
       CommandCheck chk(app::ModeLimits{}, 0);
       const CheckResult r = chk.check(param(1, id, v), 0);
       ASSERT_EQ(r.reject, Reject::kNone) << p.name << " " << v << ": " << r.reason;
@@ -156,7 +157,8 @@ TEST(CommandCheck, EveryParameterIsAcceptedOnItsRangeAndRefusedOutsideIt) {
       EXPECT_EQ(r.record.param, static_cast<app::ParamId>(i));
       EXPECT_EQ(r.record.value, v);
     }
-    for (const double v : {p.min - 1e-6 * span, p.max + 1e-6 * span}) {
+    const double beyond = p.integer ? 1.0 : 1e-6 * span;
+    for (const double v : {p.min - beyond, p.max + beyond}) {
       CommandCheck chk(app::ModeLimits{}, 0);
       const CheckResult r = chk.check(param(1, id, v), 0);
       EXPECT_EQ(r.reject, Reject::kOutOfRange) << p.name << " " << v;
@@ -165,6 +167,23 @@ TEST(CommandCheck, EveryParameterIsAcceptedOnItsRangeAndRefusedOutsideIt) {
       EXPECT_NE(r.reason.find(p.unit), std::string::npos) << r.reason;
     }
   }
+}
+
+// An iteration cap is a whole number: a fraction is refused as invalid (not as out of range,
+// not silently truncated), naming the parameter.
+TEST(CommandCheck, AWholeNumberParameterRefusesAFraction) {
+  int integers = 0;
+  for (int i = 0; i < app::kParamCount; ++i) {
+    const app::ParamSpec& p = app::kParamSpecs[i];
+    if (!p.integer) continue;
+    ++integers;
+    CommandCheck chk(app::ModeLimits{}, 0);
+    const CheckResult r = chk.check(param(1, static_cast<std::uint8_t>(i), p.min + 0.5), 0);
+    EXPECT_EQ(r.reject, Reject::kInvalid) << p.name;
+    EXPECT_NE(r.reason.find(p.name), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("whole number"), std::string::npos) << r.reason;
+  }
+  EXPECT_EQ(integers, 2);  // wbc_max_iterations, wpg_max_iterations
 }
 
 TEST(CommandCheck, ParameterNamesAreUniqueAndFindTheirId) {

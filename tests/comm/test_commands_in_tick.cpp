@@ -3,7 +3,9 @@
 // telemetry, and acting on the robot: the follower's velocity under a constant pull is f / B,
 // eq. 17), the plan's footsteps over the horizon in the telemetry, and an abort that the cyclic
 // executive follows.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -134,6 +136,67 @@ TEST(CommandsInTick, ParameterUpdatesAreCheckedAppliedAndReported) {
   (void)apply(a, t, abort);
   EXPECT_EQ(apply(a, t, param(13, app::ParamId::kFollowDampingX, 300.0)).command_status, kNotReady);
   EXPECT_EQ(a.parameter(app::ParamId::kFollowDampingX), 400.0);
+}
+
+namespace {
+App g_solver;
+EchoBoard g_solver_board;
+}  // namespace
+
+// The iteration caps reach the solvers and act on them. Standing they apply at the next tick; a
+// fraction is refused. Walking with the whole-body cap at 1, a contact switch needs more
+// active-set changes than that: the QP stops at its cap and the tick takes its failure policy; the
+// MPC at a cap of 1 fails its plans (the WPG's degraded path). At their defaults again, both solve.
+TEST(CommandsInTick, IterationCapsReachTheSolversAndActOnThem) {
+  App& a = g_solver;
+  ASSERT_EQ(a.init(g_solver_board), Status::kOk);
+  std::uint64_t t = 0;
+  ASSERT_TRUE(run_until(a, t, 600, active));
+  for (int k = 0; k < 5; ++k) run_tick(a, t++);
+  ASSERT_EQ(a.last_record().tick_status, static_cast<std::uint8_t>(wbc::TickStatus::kOk));
+  EXPECT_EQ(apply(a, t, param(1, app::ParamId::kWbcMaxIterations, 50.0)).command_status, kOk);
+  EXPECT_EQ(apply(a, t, param(2, app::ParamId::kWpgMaxIterations, 40.0)).command_status, kOk);
+  run_tick(a, t++);
+  EXPECT_EQ(a.whole_body_tick().controller().settings().qp.max_iterations, 50);
+  EXPECT_EQ(a.walking().generator().settings().qp_max_iterations, 40);
+  EXPECT_EQ(a.parameter(app::ParamId::kWbcMaxIterations), 50.0);
+  EXPECT_EQ(apply(a, t, param(3, app::ParamId::kWbcMaxIterations, 7.5)).command_status, kInvalid);
+  EXPECT_EQ(a.parameter(app::ParamId::kWbcMaxIterations), 50.0);
+
+  // Walking at the default caps: every tick solves, and some need more than one change.
+  EXPECT_EQ(apply(a, t, param(4, app::ParamId::kWbcMaxIterations, 1000.0)).command_status, kOk);
+  EXPECT_EQ(apply(a, t, param(5, app::ParamId::kWpgMaxIterations, 300.0)).command_status, kOk);
+  EXPECT_EQ(apply(a, t, mode(6, app::Behaviour::kLead, 0.1)).command_status, kOk);
+  int most = 0;
+  for (int k = 0; k < 400; ++k) {
+    run_tick(a, t++);
+    ASSERT_EQ(a.tick_output().wbc_status, wbc::WbcStatus::kOk) << "tick " << k;
+    ASSERT_EQ(a.last_record().plan_status, static_cast<std::uint8_t>(wpg::WpgStatus::kOk)) << "tick " << k;
+    most = std::max(most, static_cast<int>(a.last_record().qp_iterations));
+  }
+  ASSERT_GT(most, 1);
+
+  // Capped at 1: the whole-body QP stops at its cap within a step.
+  EXPECT_EQ(apply(a, t, param(7, app::ParamId::kWbcMaxIterations, 1.0)).command_status, kOk);
+  bool capped = false;
+  for (int k = 0; k < 400 && !capped; ++k) {
+    run_tick(a, t++);
+    capped = a.whole_body_tick().controller().output().qp_status == qp::QpStatus::kIterationLimit;
+  }
+  EXPECT_TRUE(capped);
+  EXPECT_NE(a.tick_output().wbc_status, wbc::WbcStatus::kOk);
+
+  // The MPC capped at 1 (the whole-body cap back at its default): plans fail.
+  EXPECT_EQ(apply(a, t, param(8, app::ParamId::kWbcMaxIterations, 1000.0)).command_status, kOk);
+  EXPECT_EQ(apply(a, t, param(9, app::ParamId::kWpgMaxIterations, 1.0)).command_status, kOk);
+  bool plan_failed = false;
+  for (int k = 0; k < 400 && !plan_failed; ++k) {
+    run_tick(a, t++);
+    plan_failed = a.last_record().plan_status != static_cast<std::uint8_t>(wpg::WpgStatus::kOk);
+  }
+  EXPECT_TRUE(plan_failed);
+  std::printf("walking: most QP changes in a tick %d; capped at 1: QP %s, plan %s\n", most, capped ? "at its cap" : "solved",
+              wpg::to_string(static_cast<wpg::WpgStatus>(a.last_record().plan_status)));
 }
 
 namespace {

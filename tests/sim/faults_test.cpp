@@ -128,6 +128,21 @@ TEST(Faults, ALetGoInTheOpenIsDetected) {
   for (const Check& c : r.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
 }
 
+// Solver faults: an operator caps the whole-body QP at one active-set change while the robot
+// walks to the stretcher. The real solver stops at its cap at the next contact switch, the tick
+// takes its failure policy, the FSM confirms qp_failed (3 ticks) and goes to safe_stop; the robot
+// stays up. The MPC capped at one: its plans fail (counted in telemetry), nothing else reacts.
+TEST(Faults, AnIterationCapOfOneWhileWalkingIsAQpFailureToSafeStop) {
+  const RowResult r = run_row(scenario("carry_stretcher"), *find_fault("wbc_iteration_cap_1"), Phase::kWalk, quick());
+  ASSERT_TRUE(r.reached);
+  EXPECT_EQ(r.fault_taken, "qp_failed");
+  EXPECT_EQ(r.fault_to, "safe_stop");
+  for (const Check& c : r.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
+  const RowResult p = run_row(scenario("carry_stretcher"), *find_fault("wpg_iteration_cap_1"), Phase::kWalk, quick());
+  ASSERT_TRUE(p.reached);
+  for (const Check& c : p.checks) EXPECT_TRUE(c.pass) << c.name << ": " << c.detail;
+}
+
 TEST(Faults, PhasesOutsideAFaultsSetAreNotApplicable) {
   const RowResult r = run_row(scenario("carry_stretcher"), *find_fault("partner_lets_go"), Phase::kWalk, quick());
   EXPECT_FALSE(r.applicable);

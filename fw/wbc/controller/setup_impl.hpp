@@ -80,4 +80,11 @@ bool WholeBodyController<S, NB, NF>::references_finite(const References& r) cons
   return f;
 }
 
+template <typename S, int NB, int NF>
+Status WholeBodyController<S, NB, NF>::retune_iterations(int max_iterations) {
+  if (max_iterations < 1) return Status::kInvalidInput;
+  settings_.qp.max_iterations = max_iterations;
+  return Status::kOk;
+}
+
 }  // namespace cocarry::wbc
