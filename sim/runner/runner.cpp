@@ -756,7 +756,8 @@ void Runner::log_firmware_columns(std::vector<std::string>& c) const {
                         "fw_com_est_x", "fw_com_est_y", "fw_zmp_ref_x", "fw_zmp_ref_y", "fw_zmp_est_x", "fw_zmp_est_y",
                         "zmp_x", "zmp_y", "fw_dcm_err_x", "fw_dcm_err_y", "fw_hext_fx", "fw_hext_fy", "fw_hext_fz",
                         "fw_hext_nx", "fw_hext_ny", "fw_hext_nz", "fw_lfoot_x", "fw_lfoot_y", "fw_rfoot_x", "fw_rfoot_y",
-                        "fw_encoder_err", "fw_qp_iterations", "fsm_state", "fsm_gripper", "fsm_fault_mask", "fsm_frame_error",
+                        "fw_encoder_err", "fw_qp_iterations", "fw_input_faults", "fw_joints_lost", "fsm_state",
+                        "fsm_gripper", "fsm_fault_mask", "fsm_frame_error",
                         "fw_rhand_x", "fw_rhand_y", "fw_rhand_z", "fw_lhand_x", "fw_lhand_y", "fw_lhand_z",
                         "fw_rhand_ref_x", "fw_rhand_ref_y", "fw_rhand_ref_z", "fw_lhand_ref_x", "fw_lhand_ref_y",
                         "fw_lhand_ref_z", "fw_anchor_ref_x", "fw_anchor_ref_y", "fw_anchor_ref_z", "fw_object_x",
@@ -786,9 +787,9 @@ void Runner::log_firmware_row(std::vector<double>& r) const {
                    zest.y(), metrics_.zmp().x(), metrics_.zmp().y(), m.dcm_error[0], m.dcm_error[1]})
     r.push_back(v);
   for (double v : m.h_ext) r.push_back(v);
-  for (double v : {lf.x(), lf.y(), rf.x(), rf.y(), m.encoder_error, double(m.qp_iterations),
-                   m.fsm_state == 255 ? -1.0 : double(m.fsm_state), double(m.gripper), double(m.fsm_fault_mask),
-                   m.fsm_frame_error})
+  for (double v : {lf.x(), lf.y(), rf.x(), rf.y(), m.encoder_error, double(m.qp_iterations), double(m.input_faults),
+                   double(m.joints_lost), m.fsm_state == 255 ? -1.0 : double(m.fsm_state), double(m.gripper),
+                   double(m.fsm_fault_mask), m.fsm_frame_error})
     r.push_back(v);
   // Grasp frames and their set points (firmware, mapped into the plant's world), and the palms (plant).
   for (const auto* src : {&m.hand_pos, &m.hand_target})
