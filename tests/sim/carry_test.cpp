@@ -122,6 +122,15 @@ TEST(SimCarry, PipeFrontLeaderHugsLiftsCarriesPlacesReleases) {
   expect_complete_carry(s, sc, 2.0, 0.025);  // half the case's 0.05 m lift
 }
 
+// The front wrap's one-handed variant (Fig. 7): every state in order, but the beam rises 0.021 m,
+// under half the case's lift (docs/sim.md "Body-grasp cases"). Disabled until it lifts: run it
+// with --gtest_also_run_disabled_tests.
+TEST(SimCarry, DISABLED_PipeFrontOneHandedLeaderHugsLiftsCarriesPlacesReleases) {
+  Scenario sc;
+  const RunSummary s = run_file("carry_pipe_front_one_handed.yaml", &sc);
+  expect_complete_carry(s, sc, 2.0, 0.025);  // half the case's 0.05 m lift
+}
+
 TEST(SimCarry, PipeShoulderLeaderDucksUnderLiftsCarriesPlacesReleases) {
   // The shoulder-mounted beam (body grasp, no hand: the right arm cannot reach the beam without
   // its upper arm meeting it): the robot walks in crouched under the beam, the shoulder frame (the
