@@ -196,6 +196,7 @@ INSTANTIATE_TEST_SUITE_P(Perturbed, SimCarryVariant,
                                          Variant{"carry_table_heavy.yaml", 0.05, false},
                                          Variant{"carry_table_fast.yaml", 0.05, false},
                                          Variant{"carry_bucket_heavy.yaml", 0.05, false},
+                                         Variant{"carry_bucket_pause.yaml", 0.05, false},
                                          Variant{"carry_pipe_shoulder_fast.yaml", 0.025, false}),
                          [](const testing::TestParamInfo<Variant>& i) {
                            std::string n = i.param.file;
