@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
       app::TelemetryRecord r;
       while (ok(fw->app().telemetry().pop(r))) silrun::write_csv_row(csv, r);
     }
-    if (bridge && done % 200 == 199) (void)timing.push(app::timing_of(fw->executive(), static_cast<std::uint64_t>(done)));
+    if (bridge && done % 200 == 199) (void)timing.push(app::timing_of(fw->measured(), static_cast<std::uint64_t>(done)));
   }
   // The last commands answer the plant's last frame (it waits for them before it stops).
   hal::Nanoseconds start{};

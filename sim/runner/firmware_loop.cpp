@@ -14,18 +14,17 @@ AllocationProbe allocation_probe() { return g_probe; }
 core::Nanoseconds ThreadCpuClock::now() const {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  if (nominal) return core::Nanoseconds(injected_ns);
   return core::Nanoseconds(static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec) +
                            injected_ns);
 }
 
 exec::ExecSettings lockstep_exec_settings() {
-  // In lockstep the executive's clock is this thread's CPU time, and between two frames the same
-  // thread steps the plant: the watchdog's frame-to-frame gap would time Bullet, not the
-  // scheduler. On a shared virtual machine the thread's CPU time also absorbs the hypervisor's
-  // steal, which made a single 5 ms frame read > 10 ms of CPU time under load (a gross-overrun
-  // safe stop, then a fall) while the firmware's own cost had not changed. So in SIL the
-  // gross-overrun factor and the watchdog are relaxed to their widest valid values; budgets,
-  // per-task overrun counts and the repeated-overrun stop keep the defaults (docs/sim.md).
+  // In lockstep the executive runs on a nominal clock (only the campaign's injected time), and
+  // between two frames the same thread steps the plant: there is no scheduler for the watchdog to
+  // time. The gross-overrun factor and the watchdog are relaxed to their widest valid values (a
+  // campaign's injected 8 ms overrun is one overrun, not a gross one); budgets, per-task overrun
+  // counts and the repeated-overrun stop keep the defaults (docs/sim.md).
   exec::ExecSettings e;
   e.gross_overrun_factor = exec::ExecSettings::kMaxGrossOverrunFactor;
   e.watchdog_timeout = exec::ExecSettings::kMaxWatchdogTimeout;
@@ -55,11 +54,17 @@ bool FirmwareLoop::finish_init(const app::AppSettings<double>& tuned, std::vecto
     error = std::string("firmware init refused the scenario's settings: ") + to_string(s);
     return false;
   }
+  clock_.nominal = true;  // the executive's policies see injected time only (firmware_loop.hpp)
   s = exec_.configure(exec::kControllerFrameTable, exec::kControllerFrameTableSize, lockstep_exec_settings(), clock_);
   if (!ok(s)) {
     error = std::string("executive configuration failed: ") + to_string(s);
     return false;
   }
+  for (int i = 0; i < exec::kControllerFrameTableSize; ++i) {
+    const exec::TaskSpec& t = exec::kControllerFrameTable[i];
+    measured_.task[exec::index_of(t.id)] = core::PerfCounter(t.name, t.budget);
+  }
+  measured_.frame = core::PerfCounter("frame", exec::kMinorPeriod);
   events_ = std::move(events);
   timed_.app = app_.get();
   timed_.clock = &clock_;
@@ -73,7 +78,15 @@ exec::FrameOutcome FirmwareLoop::step(double t) {
     ++next_event_;
   }
   for (auto& v : timed_.last_ns) v = 0;
-  return driver_.step(timed_);
+  const exec::FrameOutcome out = driver_.step(timed_);
+  std::int64_t frame_ns = 0;
+  for (int k = 0; k < exec::kTaskCount; ++k) {
+    if (timed_.last_ns[k] <= 0) continue;  // did not run this frame
+    measured_.task[k].record(core::Nanoseconds(timed_.last_ns[k]));
+    frame_ns += timed_.last_ns[k];
+  }
+  if (frame_ns > 0) measured_.frame.record(core::Nanoseconds(frame_ns));
+  return out;
 }
 
 }  // namespace cocarry::sim

@@ -5,8 +5,14 @@
 // whose board-read and board-write tasks use the same bus frames as on the robot. The firmware
 // learns the robot's state only from those frames.
 //
-// Task times are measured on the simulating thread's CPU clock: a descheduled VM does not count
-// as a task's cost, and the watchdog sees the plant's own step time as the gap between frames.
+// Task times are measured on the simulating thread's CPU clock (a descheduled thread does not count
+// as a task's cost) and kept in this loop's own counters (measured()). The executive itself runs
+// on a nominal clock, on which a task takes no time unless the fault campaign injects some: its
+// overrun policies (a skipped WPG plan, a safe stop) then act only on injected overruns, so what
+// the firmware does in lockstep SIL does not depend on the host's load (on a shared virtual
+// machine the thread's CPU time also absorbs the hypervisor's steal: one WPG plan of 0.46 ms read
+// 1.77 ms under load, a plan was skipped, and the run diverged). The real-time driver
+// (realtime_firmware.hpp) is where the executive runs on the real clock.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -19,9 +25,10 @@
 
 namespace cocarry::sim {
 
-/// CLOCK_THREAD_CPUTIME_ID: CPU time of the calling thread.
+/// CLOCK_THREAD_CPUTIME_ID: CPU time of the calling thread; `nominal`: the injected time only.
 struct ThreadCpuClock {
   core::Nanoseconds now() const;
+  bool nominal = false;
   /// Time added to every reading from now on (the fault campaign's injected task overruns: the
   /// executive measures a task that took this much longer; monotonic, never a sleep).
   std::int64_t injected_ns = 0;
@@ -104,6 +111,16 @@ class FirmwareLoop {
   /// Fault campaign: the task's next run measures `ns` longer on the executive's clock (an
   /// injected overrun, lockstep only; the firmware's own computation is unchanged).
   void inject_task_time(exec::TaskId id, std::int64_t ns) { timed_.inject_ns[exec::index_of(id)] += ns; }
+  /// The tasks' measured CPU times (budgets from the frame table; overruns against them are
+  /// figures, not events: the executive saw none of them). Same interface as the executive's
+  /// perf counters (app::timing_of).
+  struct MeasuredTiming {
+    core::PerfCounter task[exec::kTaskCount];
+    core::PerfCounter frame;  ///< the sum of the frame's task times, against the 5 ms minor period
+    const core::PerfCounter& perf(exec::TaskId id) const { return task[exec::index_of(id)]; }
+    const core::PerfCounter& frame_perf() const { return frame; }
+  };
+  const MeasuredTiming& measured() const { return measured_; }
   /// Heap allocations inside the executive's tasks since create(); -1 without a probe.
   long long allocations() const { return allocation_probe() ? static_cast<long long>(timed_.allocations) : -1; }
 
@@ -122,6 +139,7 @@ class FirmwareLoop {
   std::size_t next_event_ = 0;
   std::uint32_t rejected_events_ = 0;
   TimedApp timed_{};
+  MeasuredTiming measured_{};
 };
 
 }  // namespace cocarry::sim

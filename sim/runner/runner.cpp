@@ -825,7 +825,7 @@ void Runner::fill_firmware_summary(RunSummary& sum) const {
   sum.mode_rejections = f.rejected_mode_events() + static_cast<long>(f.app().rejected_requests());
   sum.final_phase = app::to_string(f.app().phase());
   // The executive that ran the firmware: the lockstep one, or the real-time driver's (--timing).
-  auto fill = [&sum](const auto& e) {
+  auto fill = [&sum](const auto& e, const auto& perf) {
     sum.safe_stopped = e.safe_stopped();
     sum.safe_stop_reason = exec::to_string(e.safe_stop_reason());
     auto timing = [](const core::PerfCounter& c, unsigned long skipped) {
@@ -843,16 +843,16 @@ void Runner::fill_firmware_summary(RunSummary& sum) const {
     };
     for (int i = 0; i < exec::kTaskCount; ++i) {
       const auto id = static_cast<exec::TaskId>(i);
-      sum.tasks.push_back(timing(e.perf(id), e.skipped(id)));
+      sum.tasks.push_back(timing(perf.perf(id), e.skipped(id)));
     }
-    sum.frame = timing(e.frame_perf(), 0);
+    sum.frame = timing(perf.frame_perf(), 0);
   };
   if (realtime_) {
     sum.allocations_after_init = -1;  // counted by the lockstep loop's task wrapper only
-    fill(realtime_->executive());
+    fill(realtime_->executive(), realtime_->executive());
     sum.mode_rejections += static_cast<long>(realtime_->rejected_mode_events());
   } else {
-    fill(f.executive());
+    fill(f.executive(), f.measured());  // lockstep: the measured CPU times (firmware_loop.hpp)
   }
 }
 

@@ -37,3 +37,52 @@ TEST(SimDeterminism, SeededNoiseIsReproducibleAndSeedMatters) {
   EXPECT_TRUE(a == b);
   EXPECT_FALSE(a == c);
 }
+
+namespace {
+/// The log without the per-task time columns (us_*: measured CPU time, the host's).
+std::string behaviour_columns(const RunLog& log) {
+  RunLog b;
+  std::vector<int> keep;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < log.columns().size(); ++i) {
+    if (log.columns()[i].rfind("us_", 0) == 0) continue;
+    keep.push_back(static_cast<int>(i));
+    names.push_back(log.columns()[i]);
+  }
+  b.set_columns(names);
+  for (const auto& row : log.rows()) {
+    std::vector<double> r;
+    for (int i : keep) r.push_back(row[static_cast<std::size_t>(i)]);
+    b.add_row(std::move(r));
+  }
+  return b.to_csv();
+}
+}  // namespace
+
+// The firmware in lockstep: the executive runs on a nominal clock (sim/runner/firmware_loop.hpp),
+// so its overrun policies cannot depend on how long the host took; the tasks' CPU times are
+// measured beside it. Two runs of the Fig. 8 walk give the same behaviour bit for bit (a
+// skipped WPG plan under load made runs diverge when the executive ran on the CPU clock).
+TEST(SimDeterminism, FirmwareRunsRepeatAndTheExecutiveSeesNoHostTime) {
+  std::string err;
+  Scenario sc;
+  ASSERT_TRUE(load_scenario(std::string(COCARRY_SIM_SCENARIO_DIR) + "/fig8.yaml", sc, err)) << err;
+  sc.duration = 3.0;
+  std::string logs[2];
+  for (std::string& out : logs) {
+    auto r = Runner::create(sc, err);
+    ASSERT_TRUE(r && r->firmware()) << err;
+    RunLog log;
+    r->run(RunOptions{}, &log);
+    out = behaviour_columns(log);
+    const auto id = cocarry::exec::TaskId::kWholeBody;
+    const auto& policy = r->firmware()->executive().perf(id);
+    const auto& measured = r->firmware()->measured().perf(id);
+    EXPECT_EQ(policy.count(), measured.count());
+    EXPECT_GT(measured.count(), 500u);
+    EXPECT_EQ(policy.max().count(), 0);  // nothing injected: no time on the executive's clock
+    EXPECT_GT(measured.max().count(), 0);
+  }
+  ASSERT_GT(logs[0].size(), 100000u);
+  EXPECT_TRUE(logs[0] == logs[1]);
+}
