@@ -107,6 +107,25 @@ void FirmwareMetrics::add(double t, const Plant& plant, const app::TelemetryReco
   sum2_ += e * e;
   max_ = std::max(max_, e);
   ++n_track_;
+  {
+    // Relative to the stance sole(s): plant soles are [right, left], the record's [x, y, yaw].
+    const auto s = soles(plant);
+    const auto lss = static_cast<std::uint8_t>(wpg::SupportPhase::kLeftSingleSupport);
+    const auto rss = static_cast<std::uint8_t>(wpg::SupportPhase::kRightSingleSupport);
+    const double wl = rec.support == rss ? 0.0 : rec.support == lss ? 1.0 : 0.5;
+    if (s.size() == 2) {
+      const Eigen::Vector2d sole_p = (1 - wl) * s[0].pose.translation().head<2>() + wl * s[1].pose.translation().head<2>();
+      const double yaw_p = (1 - wl) * core::yaw_of<double>(s[0].pose.linear()) + wl * core::yaw_of<double>(s[1].pose.linear());
+      const Eigen::Vector2d sole_f((1 - wl) * rec.right_foot[0] + wl * rec.left_foot[0],
+                                   (1 - wl) * rec.right_foot[1] + wl * rec.left_foot[1]);
+      const double yaw_f = (1 - wl) * rec.right_foot[2] + wl * rec.left_foot[2];
+      const Eigen::Vector2d rel_p = Eigen::Rotation2Dd(-yaw_p) * (plant.com().head<2>() - sole_p);
+      const Eigen::Vector2d rel_f = Eigen::Rotation2Dd(-yaw_f) * (Eigen::Vector2d(rec.com_ref[0], rec.com_ref[1]) - sole_f);
+      const double es = (rel_p - rel_f).norm();
+      stance_sum2_ += es * es;
+      stance_max_ = std::max(stance_max_, es);
+    }
+  }
   // Support polygon of the feet in contact.
   std::vector<Eigen::Vector2d> corners;
   for (const Sole& s : soles(plant)) {
@@ -140,6 +159,8 @@ FirmwareFigures FirmwareMetrics::finish() const {
   if (n_track_ > 0) {
     r.com_rms_mm = 1e3 * std::sqrt(sum2_ / static_cast<double>(n_track_));
     r.com_max_mm = 1e3 * max_;
+    r.com_stance_rms_mm = 1e3 * std::sqrt(stance_sum2_ / static_cast<double>(n_track_));
+    r.com_stance_max_mm = 1e3 * stance_max_;
     r.zmp_margin_min_m = zmp_min_;
     r.zmp_outside_ticks = zmp_out_;
   }

@@ -4,7 +4,10 @@
 // - the frame between the firmware's odometry (origin between its feet at start-up) and the
 //   plant's world, fixed when the firmware activates (both stand on the same feet then);
 // - CoM tracking: the plant's CoM against the WPG reference mapped into the plant's world (RMS,
-//   max, over the active phase after a settling second);
+//   max, over the active phase after a settling second); and the same relative to the feet that
+//   carry the robot (the plant's stance sole, or the soles' midpoint in double support, against
+//   the firmware's planned one, each in its sole's heading): the once-fixed frame above also
+//   accumulates every slip and landing error of the plant's feet, this one does not;
 // - the measured ZMP (ankle F/T of the plant) against the support polygon of the feet in contact;
 // - the CoM relative to the feet, at the start of the active phase and over the last second
 //   (Fig. 6: the posture change under a sustained wrench);
@@ -24,6 +27,7 @@ namespace cocarry::sim {
 struct FirmwareFigures {
   double activation_time = -1;     ///< [s] when the firmware's whole-body control started
   double com_rms_mm = 0, com_max_mm = 0;  ///< plant CoM vs WPG reference (horizontal)
+  double com_stance_rms_mm = 0, com_stance_max_mm = 0;  ///< the same, each relative to its stance sole(s)
   double zmp_margin_min_m = 0;     ///< smallest signed distance of the measured ZMP to the support polygon
   long zmp_outside_ticks = 0;      ///< ticks with the measured ZMP outside it
   double com_rel_start[2] = {0, 0};  ///< [m] CoM - feet midpoint, mean over 0.5 s after activation + 0.5 s
@@ -65,6 +69,7 @@ class FirmwareMetrics {
   Eigen::Vector3d base0_ = Eigen::Vector3d::Zero(), base_last_ = Eigen::Vector3d::Zero();
   double yaw0_ = 0, yaw_last_ = 0;
   double sum2_ = 0, max_ = 0;
+  double stance_sum2_ = 0, stance_max_ = 0;
   long n_track_ = 0;
   double zmp_min_ = 1e9;
   long zmp_out_ = 0;

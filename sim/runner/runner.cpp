@@ -66,6 +66,8 @@ std::string RunSummary::to_json() const {
       << ", \"controller_fault_ticks\": " << fw.controller_fault_ticks << ", \"steps\": " << fw.steps << ",\n";
     o << "    \"com_tracking_rms_mm\": " << num(fw.com_rms_mm, "%.3f") << ", \"com_tracking_max_mm\": "
       << num(fw.com_max_mm, "%.3f") << ",\n";
+    o << "    \"com_tracking_stance_rms_mm\": " << num(fw.com_stance_rms_mm, "%.3f")
+      << ", \"com_tracking_stance_max_mm\": " << num(fw.com_stance_max_mm, "%.3f") << ",\n";
     o << "    \"zmp_margin_min_m\": " << num(fw.zmp_margin_min_m) << ", \"zmp_outside_ticks\": " << fw.zmp_outside_ticks
       << ",\n";
     o << "    \"com_rel_feet_start_m\": [" << num(fw.com_rel_start[0], "%.5f") << ", " << num(fw.com_rel_start[1], "%.5f")

@@ -27,10 +27,12 @@ RunSummary run_file(const std::string& file, double duration) {
   EXPECT_TRUE(r) << err;
   if (!r) return RunSummary{};
   const RunSummary s = r->run(RunOptions{}, nullptr);
-  std::printf("%s: fell %d, allocations %lld, com RMS %.1f mm (max %.1f), ZMP margin min %.4f m (outside %ld ticks), "
+  std::printf("%s: fell %d, allocations %lld, com RMS %.1f mm (max %.1f), stance-relative %.1f mm (max %.1f), "
+              "ZMP margin min %.4f m (outside %ld ticks), "
               "travel %.3f m, steps %ld, foot drift %.2f mm, partner force mean %.1f N max %.1f N, distance %.3f..%.3f m, "
               "tick median %.0f us max %.0f us, CPU RTF %.1fx\n",
-              file.c_str(), s.fell, s.allocations_after_init, s.fw.com_rms_mm, s.fw.com_max_mm, s.fw.zmp_margin_min_m,
+              file.c_str(), s.fell, s.allocations_after_init, s.fw.com_rms_mm, s.fw.com_max_mm, s.fw.com_stance_rms_mm,
+              s.fw.com_stance_max_mm, s.fw.zmp_margin_min_m,
               s.fw.zmp_outside_ticks, s.fw.travel_m, s.fw.steps, s.max_foot_drift_mm, s.fw.partner_force_mean,
               s.human_force_max, s.fw.partner_distance_min, s.fw.partner_distance_max, s.fw.tick_us_median,
               s.fw.tick_us_max, s.cpu_real_time_factor);
@@ -69,6 +71,9 @@ TEST(SimClosedLoop, Fig8LeaderWalksAtTheCommandedSpeed) {
   // A regression bound on the tracking of the WPG's CoM by the plant's CoM (the spec's target
   // is < 5 mm; the figure is printed and reported in the summary).
   EXPECT_LT(s.fw.com_rms_mm, 25.0);
+  // The same relative to the stance sole(s), free of the feet's slip and landing errors that the
+  // once-fixed frame of com_rms_mm accumulates (9 s run: 9.7 mm, max 22.6 mm; world-aligned 17.5).
+  EXPECT_LT(s.fw.com_stance_rms_mm, 13.0);
 }
 
 TEST(SimClosedLoop, LeadsThePartnerHoldingTheBox) {
