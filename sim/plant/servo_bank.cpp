@@ -7,7 +7,10 @@ namespace cocarry::sim {
 
 std::vector<ServoGroup> default_servo_groups() {
   // Stiff position servos (the plant's "posture hold" has no gravity model), damping chosen so
-  // dt*kd/I stays well below 1 for the lightest link each group moves when unloaded.
+  // dt*kd/I stays below 1 for the lightest link each group moves when unloaded, with one known
+  // exception: an unloaded foot's ankle roll (I about 4.3e-3 kg m^2) has dt*kd/I = 2.3, above the
+  // explicit PD's limit of 2, and rings at the torque limit during each swing. Kept: the walking's
+  // tuning depends on it (docs/app.md "Known limits").
   return {
       {"ANKLE", {2000.0, 10.0, 300.0}},
       {"HIP", {3000.0, 30.0, 400.0}},
