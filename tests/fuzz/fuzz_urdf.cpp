@@ -13,7 +13,10 @@
 #include "toolchain/modelc/robot_description.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = "/tmp/cocarry_fuzz_urdf_" + std::to_string(::getpid()) + ".urdf";
+  // On tmpfs when there is one: on ext4, rewriting a truncated file makes close() start its
+  // writeback (auto_da_alloc), which took about a fifth of each run's time.
+  static const std::string path = std::string(::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") +
+                                  "/cocarry_fuzz_urdf_" + std::to_string(::getpid()) + ".urdf";
   FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) return 0;
   std::fwrite(data, 1, size, f);
