@@ -6,7 +6,7 @@
 #    (-runs=2000, label "fuzz") to CTest. Without such a clang++ it says so and builds no fuzzer.
 #  - a project of its own (configured by the above): the fuzz targets, each compiled from the
 #    sources it tests so that they carry coverage instrumentation and ASan + UBSan.
-# Longer runs by hand:  build/host/tests/fuzz/build/fuzz_scenario -max_total_time=600 CORPUS_DIR
+# Longer runs by hand: docs/build.md "Fuzzing" (the commands, their seeds and how long they take).
 cmake_minimum_required(VERSION 3.25)
 
 if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
