@@ -14,13 +14,11 @@ AllocationProbe allocation_probe() { return g_probe; }
 core::Nanoseconds ThreadCpuClock::now() const {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  if (nominal) return core::Nanoseconds(injected_ns);
-  return core::Nanoseconds(static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec) +
-                           injected_ns);
+  return core::Nanoseconds(static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec));
 }
 
 exec::ExecSettings lockstep_exec_settings() {
-  // In lockstep the executive runs on a nominal clock (only the campaign's injected time), and
+  // In lockstep the executive runs on a simulated clock (only the campaign's injected time), and
   // between two frames the same thread steps the plant: there is no scheduler for the watchdog to
   // time. The gross-overrun factor and the watchdog are relaxed to their widest valid values (a
   // campaign's injected 8 ms overrun is one overrun, not a gross one); budgets, per-task overrun
@@ -54,7 +52,6 @@ bool FirmwareLoop::finish_init(const app::AppSettings<double>& tuned, std::vecto
     error = std::string("firmware init refused the scenario's settings: ") + to_string(s);
     return false;
   }
-  clock_.nominal = true;  // the executive's policies see injected time only (firmware_loop.hpp)
   s = exec_.configure(exec::kControllerFrameTable, exec::kControllerFrameTableSize, lockstep_exec_settings(), clock_);
   if (!ok(s)) {
     error = std::string("executive configuration failed: ") + to_string(s);

@@ -7,7 +7,8 @@
 //
 // Task times are measured on the simulating thread's CPU clock (a descheduled thread does not count
 // as a task's cost) and kept in this loop's own counters (measured()). The executive itself runs
-// on a nominal clock, on which a task takes no time unless the fault campaign injects some: its
+// on exec::SimulatedClock (set to each frame's start by the lockstep driver), on which a task
+// takes no time unless the fault campaign injects some (the clock is advanced by it): its
 // overrun policies (a skipped WPG plan, a safe stop) then act only on injected overruns, so what
 // the firmware does in lockstep SIL does not depend on the host's load (on a shared virtual
 // machine the thread's CPU time also absorbs the hypervisor's steal: one WPG plan of 0.46 ms read
@@ -22,16 +23,13 @@
 #include "boards/sil/sil_board.hpp"
 #include "fw/app/controller.hpp"
 #include "fw/exec/lockstep_driver.hpp"
+#include "fw/exec/simulated_clock.hpp"
 
 namespace cocarry::sim {
 
-/// CLOCK_THREAD_CPUTIME_ID: CPU time of the calling thread; `nominal`: the injected time only.
+/// CLOCK_THREAD_CPUTIME_ID: CPU time of the calling thread (the tasks' measured times).
 struct ThreadCpuClock {
   core::Nanoseconds now() const;
-  bool nominal = false;
-  /// Time added to every reading from now on (the fault campaign's injected task overruns: the
-  /// executive measures a task that took this much longer; monotonic, never a sleep).
-  std::int64_t injected_ns = 0;
 };
 
 /// Counts heap allocations of the whole process (an interposer the host tool links, e.g.
@@ -56,7 +54,7 @@ class FirmwareLoop {
   /// per-tick timing log (the executive's perf counters keep the statistics).
   struct TimedApp {
     App* app = nullptr;
-    ThreadCpuClock* clock = nullptr;
+    exec::SimulatedClock* clock = nullptr;  ///< the executive's: advanced by an injected overrun
     std::int64_t inject_ns[exec::kTaskCount] = {};  ///< added to the task's next run (then cleared)
     std::int64_t last_ns[exec::kTaskCount] = {};
     std::uint64_t allocations = 0;  ///< inside the tasks since start (the plant's steps excluded)
@@ -69,7 +67,7 @@ class FirmwareLoop {
       const Status s = app->run_task(id, ctx);
       last_ns[exec::index_of(id)] = (ThreadCpuClock{}.now() - t0).count();
       if (clock != nullptr && inject_ns[exec::index_of(id)] > 0) {
-        clock->injected_ns += inject_ns[exec::index_of(id)];
+        clock->advance(core::Nanoseconds(inject_ns[exec::index_of(id)]));
         last_ns[exec::index_of(id)] += inject_ns[exec::index_of(id)];
         inject_ns[exec::index_of(id)] = 0;
       }
@@ -79,7 +77,7 @@ class FirmwareLoop {
     void enter_safe_stop(exec::SafeStopReason why) { app->enter_safe_stop(why); }
     exec::SafeStopReason safe_stop_reason() const { return app->safe_stop_reason(); }  // an abort
   };
-  using Exec = exec::Executive<ThreadCpuClock>;
+  using Exec = exec::Executive<exec::SimulatedClock>;
 
   /// Initialises the application (model, solvers, plan slots) and the executive. Not real-time:
   /// allocates the application once. nullptr with a message on failure.
@@ -130,9 +128,9 @@ class FirmwareLoop {
   FirmwareLoop(sil::SilBoard& board) : board_(board), driver_(board, exec_, clock_) {}
   sil::SilBoard& board_;
   std::unique_ptr<App> app_;
-  ThreadCpuClock clock_{};
+  exec::SimulatedClock clock_{};
   Exec exec_{};
-  exec::LockstepDriver<sil::SilBoard, ThreadCpuClock> driver_;
+  exec::LockstepDriver<sil::SilBoard, exec::SimulatedClock> driver_;
   std::vector<ModeEvent> events_;
   app::ModeCommand initial_{};
   double ramp_time_ = 0;

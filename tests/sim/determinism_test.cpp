@@ -59,7 +59,7 @@ std::string behaviour_columns(const RunLog& log) {
 }
 }  // namespace
 
-// The firmware in lockstep: the executive runs on a nominal clock (sim/runner/firmware_loop.hpp),
+// The firmware in lockstep: the executive runs on a simulated clock (sim/runner/firmware_loop.hpp),
 // so its overrun policies cannot depend on how long the host took; the tasks' CPU times are
 // measured beside it. Two runs of the Fig. 8 walk give the same behaviour bit for bit (a
 // skipped WPG plan under load made runs diverge when the executive ran on the CPU clock).
