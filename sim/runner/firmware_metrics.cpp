@@ -113,14 +113,19 @@ void FirmwareMetrics::add(double t, const Plant& plant, const app::TelemetryReco
     const auto lss = static_cast<std::uint8_t>(wpg::SupportPhase::kLeftSingleSupport);
     const auto rss = static_cast<std::uint8_t>(wpg::SupportPhase::kRightSingleSupport);
     const double wl = rec.support == rss ? 0.0 : rec.support == lss ? 1.0 : 0.5;
+    // The stance heading: the stance sole's, or the mean of both (core::mean_yaw: no wrap at +-pi).
+    auto heading = [wl](double right, double left) {
+      return wl == 0.0 ? right : wl == 1.0 ? left : core::mean_yaw(right, left);
+    };
     if (s.size() == 2) {
       const Eigen::Vector2d sole_p = (1 - wl) * s[0].pose.translation().head<2>() + wl * s[1].pose.translation().head<2>();
-      const double yaw_p = (1 - wl) * core::yaw_of<double>(s[0].pose.linear()) + wl * core::yaw_of<double>(s[1].pose.linear());
+      const double yaw_p = heading(core::yaw_of<double>(s[0].pose.linear()), core::yaw_of<double>(s[1].pose.linear()));
       const Eigen::Vector2d sole_f((1 - wl) * rec.right_foot[0] + wl * rec.left_foot[0],
                                    (1 - wl) * rec.right_foot[1] + wl * rec.left_foot[1]);
-      const double yaw_f = (1 - wl) * rec.right_foot[2] + wl * rec.left_foot[2];
-      const Eigen::Vector2d rel_p = Eigen::Rotation2Dd(-yaw_p) * (plant.com().head<2>() - sole_p);
-      const Eigen::Vector2d rel_f = Eigen::Rotation2Dd(-yaw_f) * (Eigen::Vector2d(rec.com_ref[0], rec.com_ref[1]) - sole_f);
+      const double yaw_f = heading(rec.right_foot[2], rec.left_foot[2]);
+      const Eigen::Vector2d rel_p = core::rotation_2d(yaw_p).transpose() * (plant.com().head<2>() - sole_p);
+      const Eigen::Vector2d rel_f =
+          core::rotation_2d(yaw_f).transpose() * (Eigen::Vector2d(rec.com_ref[0], rec.com_ref[1]) - sole_f);
       const double es = (rel_p - rel_f).norm();
       stance_sum2_ += es * es;
       stance_max_ = std::max(stance_max_, es);
