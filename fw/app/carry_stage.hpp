@@ -145,7 +145,7 @@ class CarryStage {
     body_ = body_frame_of(s.task);
     body_frame_ = body_frame;
     if ((body_ != fsm::BodyFrame::kCount) != (body_frame_ >= 0)) return Status::kInvalidInput;
-    body_anchor_ = body_frame_ >= 0 && fsm::hand_count(fsm::carry_case(s.task.case_id), s.task.variant) == 0;
+    body_anchor_ = body_frame_ >= 0 && body_is_anchor(s.task);
     // Feet heading of q0 = 0 by construction (robot_standing_configuration).
     for (int i = 0; i < kHands; ++i) {
       const Mat3 R = d.oRf[frame_[i]];

@@ -51,6 +51,13 @@ constexpr fsm::BodyFrame body_frame_of(const fsm::CarryTask& t, int* count = nul
   return f;
 }
 
+/// A body grasp no hand takes part in (pipe_shoulder, variant no_hand): the body frame is then the
+/// WBC's object anchor (assign_grasp_slots()).
+constexpr bool body_is_anchor(const fsm::CarryTask& t) {
+  const fsm::CarryCase& c = fsm::carry_case(t.case_id);
+  return c.grasp == fsm::GraspType::kBody && fsm::hand_count(c, t.variant) == 0;
+}
+
 /// Why the firmware cannot carry a task, or nullptr when it can.
 constexpr const char* refusal(const fsm::CarryTask& t) {
   int n = 0;
@@ -84,7 +91,7 @@ Status assign_grasp_slots(const fsm::CarryTask& t, wbc::WbcSettings<S>& w) {
     if (w.grasp_frame[kBodySlot] < 0) return Status::kInvalidInput;
     w.n_grasp = kBodySlot + 1;
     w.n_hold = kHandSlots;  // the hands hold together; the body contact slides on the object
-    if (fsm::hand_count(fsm::carry_case(t.case_id), t.variant) == 0) {
+    if (body_is_anchor(t)) {
       w.object_anchor = kBodySlot;  // no hand holds the object: the lift and place move the body frame
       w.n_hold = 0;                 // and no hand is tied to anything
     }

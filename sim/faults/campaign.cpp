@@ -111,7 +111,6 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
   // robot's wrists (docs/faults.md). The plant's truth: the partner's vertical force just before,
   // the stands' force on the object before and over the last second of the row.
   const bool let_go_row = f.kind == Kind::kPartnerLetGo;
-  double& partner_fz0 = row.partner_share_N;
   double support0 = 0, support_sum = 0;
   long support_n = 0;
 
@@ -136,7 +135,7 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
       overruns0 = ex.perf(task).overruns();
       skipped0 = ex.skipped(task);
       for (int i = 0; i < 3; ++i) hext0[i] = rec.h_ext[i];
-      if (let_go_row && rn.human() != nullptr) partner_fz0 = rn.human()->last_wrench().f.z();
+      if (let_go_row && rn.human() != nullptr) row.partner_share_N = rn.human()->last_wrench().f.z();
       if (let_go_row) support0 = rn.object_support_force();
     }
     inj.tick();
@@ -268,21 +267,21 @@ RowResult run_row(const std::string& scenario_path, const FaultSpec& f, Phase p,
       break;
   }
   // The stand took at least half the partner's share: the robot's load did not change, nothing to detect.
-  row.support_gain_N = let_go_row ? (support_n > 0 ? support_sum / double(support_n) : 0.0) - support0 : 0.0;
-  const double support_gain = row.support_gain_N;
-  const bool absorbed = let_go_row && partner_fz0 > 0 && support_gain >= 0.5 * partner_fz0;
+  if (let_go_row) row.support_gain_N = (support_n > 0 ? support_sum / double(support_n) : 0.0) - support0;
+  const bool absorbed = let_go_row && row.partner_share_N > 0 && row.support_gain_N >= 0.5 * row.partner_share_N;
   if (absorbed) {
     const bool quiet = row.fault_taken.empty() || row.fault_taken == fsm::to_string(f.fsm_fault);
     row.checks.push_back({"detected", true,
-                          fmt("absorbed: a stand took %.1f N of the partner's %.1f N, no load change at the wrists", support_gain,
-                              partner_fz0)});
+                          fmt("absorbed: a stand took %.1f N of the partner's %.1f N, no load change at the wrists",
+                              row.support_gain_N, row.partner_share_N)});
     row.checks.push_back({"transition", quiet && !safe_stop_after,
                           row.fault_taken.empty() ? "none needed (absorbed by the stand)" : "took " + row.fault_taken});
     return row;
   }
   row.checks.push_back({"detected", detected, std::string(to_string(f.detect)) + ": " + how});
   if (let_go_row)
-    row.checks.back().detail += fmt(" (partner %.1f N up before; stands +%.1f N after)", partner_fz0, support_gain);
+    row.checks.back().detail +=
+        fmt(" (partner %.1f N up before; stands +%.1f N after)", row.partner_share_N, row.support_gain_N);
 
   // The declared transition (the FSM's own table gives the destination).
   if (f.fsm_fault == fsm::Fault::kNone) {

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "fw/app/parameters.hpp"
 #include "fw/fsm/guards.hpp"
 #include "fw/fsm/states.hpp"
 
@@ -120,9 +121,9 @@ struct FaultSpec {
   bool may_drop;         ///< the object may be dropped (the partner let go)
 };
 
-// app::ParamId values of the iteration caps (fw/app/parameters.hpp; checked in fault_table.cpp).
-inline constexpr int kParamWbcIterations = 10;
-inline constexpr int kParamWpgIterations = 11;
+// The iteration caps' app::ParamId values (the rows' `param`).
+inline constexpr int kParamWbcIterations = static_cast<int>(app::ParamId::kWbcMaxIterations);
+inline constexpr int kParamWpgIterations = static_cast<int>(app::ParamId::kWpgMaxIterations);
 
 // exec::TaskId values (fw/exec/frame_table.hpp; checked in fault_table.cpp).
 inline constexpr int kTaskWpg = 3;

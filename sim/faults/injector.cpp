@@ -14,9 +14,6 @@ namespace {
 
 constexpr double kFrameSeconds = hal::kFramePeriod.seconds();
 static_assert(hal::kFramePeriod == hal::Nanoseconds::from_millis(5) && kOneFrame == 0.005, "one bus frame is 5 ms");
-static_assert(kParamWbcIterations == static_cast<int>(app::ParamId::kWbcMaxIterations) &&
-                  kParamWpgIterations == static_cast<int>(app::ParamId::kWpgMaxIterations),
-              "fault_table.hpp's parameter ids follow fw/app");
 static_assert(kTaskWpg == static_cast<int>(exec::TaskId::kWpg) && kTaskWholeBody == static_cast<int>(exec::TaskId::kWholeBody),
               "fault_table.hpp's task ids follow fw/exec");
 // A command decoded from the bus is quantised (encoder counts): a q_ref at a limit may read a few
